@@ -12,16 +12,21 @@ use std::process::Command;
 
 use aerostab::geometry::{self, lattice::Lattice};
 
-fn reference() -> Option<serde_json::Value> {
+#[path = "support/wings.rs"]
+mod wings;
+
+/// Runs `script` (in tests/data/geometry) with `args`; its JSON output, or `None` (skipped)
+/// when python3 or aerosandbox is missing and AEROSTAB_REQUIRE_PYREF is not 1.
+fn run_reference(script: &str, args: &[String]) -> Option<serde_json::Value> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/geometry");
     let out = Command::new("python3")
-        .arg(dir.join("make_reference.py"))
-        .arg(dir.join("wing_tail.toml"))
+        .arg(dir.join(script))
+        .args(args)
         .output();
     let required = std::env::var("AEROSTAB_REQUIRE_PYREF").is_ok_and(|v| v == "1");
     match out {
         Ok(o) if o.status.success() => {
-            Some(serde_json::from_slice(&o.stdout).expect("make_reference.py prints JSON"))
+            Some(serde_json::from_slice(&o.stdout).expect("the reference script prints JSON"))
         }
         Ok(o) => {
             let msg = String::from_utf8_lossy(&o.stderr).to_string();
@@ -44,6 +49,14 @@ fn reference() -> Option<serde_json::Value> {
             None
         }
     }
+}
+
+fn reference() -> Option<serde_json::Value> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/geometry");
+    run_reference(
+        "make_reference.py",
+        &[dir.join("wing_tail.toml").display().to_string()],
+    )
 }
 
 #[test]
@@ -114,6 +127,53 @@ fn wing_tail_against_aerosandbox() {
         );
         if rel.is_nan() || rel > tol {
             failures.push(k);
+        }
+    }
+    assert!(failures.is_empty(), "outside tolerance: {failures:?}");
+}
+
+#[test]
+fn rectangular_wings_against_aerosandbox() {
+    // Flat rectangular wings, A = 2, 4, 6, 8 (the aspect ratios where our lattice sits 5–7 %
+    // below Helmbold's formula, see geometry_vlm.rs): AeroSandbox's lattice on the same
+    // panelling (4 chordwise, uniform; 40 and 80 cosine strips per half span) and both
+    // extrapolated to infinitely many strips (Richardson, first order: 2 f(80) − f(40)).
+    // Tolerance 0.5 % on each (measured ≤ 0.05 %): an independent implementation converging to
+    // the same lifting-surface slopes.
+    let aspects = ["2", "4", "6", "8"];
+    let mut slopes = Vec::new();
+    for ns in [40usize, 80] {
+        let mut args = vec!["4".to_string(), ns.to_string()];
+        args.extend(aspects.iter().map(|a| a.to_string()));
+        let Some(r) = run_reference("rectangular_reference.py", &args) else {
+            return;
+        };
+        slopes.push(r["CLa"].clone());
+    }
+    let mut failures = Vec::new();
+    for a in aspects {
+        let ours: Vec<f64> = [40usize, 80]
+            .iter()
+            .map(|&ns| {
+                let g = wings::rectangular(a.parse().unwrap(), 4, ns);
+                Lattice::new(&g, 0.0).unwrap().derivatives(0.0).0["CLa"]
+            })
+            .collect();
+        let theirs: Vec<f64> = slopes.iter().map(|s| s[a].as_f64().unwrap()).collect();
+        let rich = |v: &[f64]| 2.0 * v[1] - v[0];
+        for (what, x, y) in [
+            ("40 strips", ours[0], theirs[0]),
+            ("80 strips", ours[1], theirs[1]),
+            ("extrapolated", rich(&ours), rich(&theirs)),
+        ] {
+            let rel = x / y - 1.0;
+            println!(
+                "rectangular A = {a}, {what:12}: aerostab {x:.5}  AeroSandbox {y:.5}  {:+.3} % (tol 0.5 %)",
+                rel * 100.0
+            );
+            if rel.is_nan() || rel.abs() > 0.005 {
+                failures.push(format!("A = {a} {what}"));
+            }
         }
     }
     assert!(failures.is_empty(), "outside tolerance: {failures:?}");

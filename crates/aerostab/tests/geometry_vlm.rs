@@ -2,33 +2,21 @@
 //! - elliptic wings: CL_alpha → Prandtl's lifting-line value 2πA/(A + 2) (Anderson,
 //!   "Fundamentals of Aerodynamics", eq. 5.69 with a0 = 2π) as the aspect ratio grows, and
 //!   panel convergence at fixed A;
-//! - rectangular wings: Helmbold / DATCOM 4.1.3.2 lift-curve slope 2πA/(2 + √(A² + 4));
+//! - rectangular wings, converged in the strip count: Helmbold / DATCOM 4.1.3.2 lift-curve slope
+//!   2πA/(2 + √(A² + 4)) and Prandtl's lifting line for the rectangular planform (Glauert);
+//! - the circular wing: the exact lifting-surface lift slope (Kinner; Jordan);
 //! - roll damping: strip theory, and Prandtl's lifting line for the elliptic wing in roll,
 //!   Cl_p = −πA/(4(A + 4)) (the n = 2 antisymmetric Fourier mode; → strip theory −π/4 as A → ∞);
 //! - Prandtl–Glauert compressibility against the same Helmbold/DATCOM formula with β.
 //!
 //! Tolerances are stated at each assertion.
 
+use aerostab::geometry::{lattice::Lattice, Geometry};
 use std::f64::consts::PI;
-use std::path::Path;
 
-use aerostab::geometry::{lattice::Lattice, toml_format, Geometry};
-
-fn parse(text: &str) -> Geometry {
-    let g = toml_format::parse(text, Path::new("test.toml")).unwrap();
-    g.validate().unwrap();
-    g
-}
-
-/// Rectangular flat wing, chord 1, aspect ratio `a`, reference point at the quarter chord.
-fn rectangular(a: f64, nc: usize, ns: usize) -> Geometry {
-    parse(&format!(
-        "[reference]\narea = {a}\nspan = {a}\nchord = 1.0\nxref = [0.25, 0, 0]\n\
-         [[surface]]\nname = \"wing\"\nmirror = true\nn_chord = {nc}\nc_space = 0.0\nn_span = {ns}\ns_space = 1.0\nairfoil = \"0012\"\n\
-         [[surface.section]]\nle = [0, 0, 0]\nchord = 1.0\n[[surface.section]]\nle = [0, {}, 0]\nchord = 1.0\n",
-        a / 2.0
-    ))
-}
+#[path = "support/wings.rs"]
+mod wings;
+use wings::{parse, rectangular};
 
 /// Flat elliptic wing (straight quarter-chord line), root chord 1, aspect ratio `a`, `nsec`
 /// sections at y = (b/2) sin θ (one strip each).
@@ -88,36 +76,107 @@ fn elliptic_wing_converges_to_lifting_line() {
     );
 }
 
+/// CL_alpha of the rectangular wing of aspect ratio `a` extrapolated to infinitely many spanwise
+/// strips: the lattice converges at first order in the strip count (successive differences
+/// halve; checked here to lie within 1.8…2.2), so Richardson's extrapolation is
+/// CLα(∞) ≈ 2 CLα(2n) − CLα(n). Four chordwise panels: refining to 16 moves CLα by < 0.15 %.
+fn converged(f: impl Fn(usize) -> f64, n: usize, what: &str) -> f64 {
+    let c = [f(n), f(2 * n), f(4 * n)];
+    let ratio = (c[0] - c[1]) / (c[1] - c[2]);
+    assert!(
+        (1.8..2.2).contains(&ratio),
+        "{what}: not in the first-order regime, differences ratio {ratio} ({c:?})"
+    );
+    2.0 * c[2] - c[1]
+}
+
+/// Prandtl's lifting line for a flat rectangular wing of aspect ratio `a` (section slope
+/// a0 = 2π), solved by Glauert's Fourier method (Anderson, "Fundamentals of Aerodynamics",
+/// §5.3.2, eqs 5.51–5.52): α = Σ Aₙ sin nθ (4b/(a0 c) + n / sin θ), n odd, collocated at 60
+/// points of the half span; CL = π A A₁. Converged to 1e-8 at 60 terms.
+fn rectangular_lifting_line(a: f64) -> f64 {
+    let n = 60;
+    let mu = 2.0 * PI / (4.0 * a); // a0 c / (4 b)
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+        let th = (i as f64 + 0.5) * PI / (2.0 * n as f64);
+        let k = (2 * j + 1) as f64;
+        (k * th).sin() * (1.0 + mu * k / th.sin())
+    });
+    let rhs = nalgebra::DVector::from_element(n, mu);
+    let coeffs = m.lu().solve(&rhs).expect("lifting-line system is regular");
+    PI * a * coeffs[0]
+}
+
 #[test]
-fn rectangular_wings_against_helmbold() {
-    // Within 3 % for the low aspect ratios Helmbold's formula was built to bridge (slender
-    // wing → lifting line). From A ≈ 2 on, a rectangular wing's lifting-surface slope falls
-    // below this elliptic-wing formula (measured −2.6 % at A = 2, −5 % at A = 4…8 with 8 × 20
-    // panels; AeroSandbox's lattice with the same panelling gives the same slopes to 0.1 %,
-    // e.g. A = 6: 4.2874 vs 4.2876); there the check is an 8 % band, lattice below formula.
-    for (a, tol) in [
-        (0.5, 0.03),
-        (1.0, 0.03),
-        (1.5, 0.03),
-        (2.0, 0.08),
-        (4.0, 0.08),
-        (6.0, 0.08),
-        (8.0, 0.08),
-    ] {
-        let ns = if a < 2.0 { 40 } else { 20 };
-        let cla = derivs(&rectangular(a, 8, ns), 0.0)["CLa"];
-        let hel = 2.0 * PI * a / (2.0 + (a * a + 4.0f64).sqrt());
-        let rel = cla / hel - 1.0;
-        println!(
-            "rectangular A = {a}: CL_alpha = {cla:.4}, Helmbold {hel:.4}, {:+.2} % (tol {:.0} %)",
-            rel * 100.0,
-            tol * 100.0
+fn rectangular_wings_against_helmbold_and_lifting_line() {
+    // Converged lattice slopes (Richardson over 40/80/160 strips per half span) against:
+    // - Helmbold / DATCOM 4.1.3.2, 2πA/(2 + √(A² + 4)), within 3 % for A ≤ 1. The formula
+    //   is exact in both limits (slender wing πA/2, lifting line) and interpolates between them
+    //   for elliptic loading. A rectangular wing's lifting-surface slope falls below it between
+    //   the limits: measured −0.1 % at A = 0.5, −1.7 % at 1, −3.6 % at 1.5, −5.0 % at A = 2, −7.0 % at A = 4 and 6, −6.6 % at 8, −5.0 % at 16,
+    //   −3.4 % at 32; AeroSandbox's independent lattice converges to the same values (test
+    //   `rectangular_wings_against_aerosandbox`), and the exact circular wing is reproduced to
+    //   0.5 % (`circular_wing_against_exact_lifting_surface`), so at A ≥ 2 the 3 % comparison
+    //   with Helmbold is a comparison with the wrong planform's loading. From A = 1.5 on the
+    //   check is a band, lattice 3–8 % below the formula.
+    // - Prandtl's lifting line for the rectangular planform (Glauert): an upper bound that the
+    //   lattice approaches as A grows (lifting line ignores chordwise loading); −1.2 % at
+    //   A = 32, tolerance 2 %.
+    let mut last_gap = f64::INFINITY;
+    for a in [0.5, 1.0, 1.5, 2.0, 4.0, 6.0, 8.0, 16.0, 32.0] {
+        let cla = converged(
+            |ns| derivs(&rectangular(a, 4, ns), 0.0)["CLa"],
+            40,
+            &format!("rectangular A = {a}"),
         );
-        assert!(rel.abs() < tol, "A = {a}: {cla} vs {hel}");
+        let hel = 2.0 * PI * a / (2.0 + (a * a + 4.0f64).sqrt());
+        let ll = rectangular_lifting_line(a);
+        let rel = cla / hel - 1.0;
+        let gap = 1.0 - cla / ll;
+        println!(
+            "rectangular A = {a:4}: CL_alpha(converged) = {cla:.4}, Helmbold {hel:.4} ({:+.2} %), \
+             lifting line {ll:.4} ({:+.2} %)",
+            rel * 100.0,
+            -gap * 100.0
+        );
+        if a <= 1.0 {
+            assert!(rel.abs() < 0.03, "A = {a}: {cla} vs Helmbold {hel}");
+        } else {
+            assert!(
+                (-0.08..-0.03).contains(&rel),
+                "A = {a}: {cla} vs Helmbold {hel} ({rel:+.4})"
+            );
+        }
         if a >= 2.0 {
-            assert!(rel < 0.0);
+            assert!(
+                gap > 0.0 && gap < last_gap,
+                "A = {a}: lattice must sit below lifting line, closer as A grows ({gap}, {last_gap})"
+            );
+            last_gap = gap;
         }
     }
+    assert!(last_gap < 0.02, "A = 32: {last_gap} below lifting line");
+}
+
+#[test]
+fn circular_wing_against_exact_lifting_surface() {
+    // The circular wing (A = 4/π) is the planform with an exact linear lifting-surface solution
+    // (Kinner 1937; Jordan 1973): CLα = 1.790 per rad. Converged lattice (Richardson over
+    // 40/80/160 strips, 4 chordwise panels): measured 1.7805 (−0.5 %); tolerance 1 %.
+    // Helmbold's formula gives 1.830 (+2.2 %) here.
+    let a = 4.0 / PI;
+    let cla = converged(
+        |n| derivs(&elliptic(a, 4, n), 0.0)["CLa"],
+        40,
+        "circular wing",
+    );
+    let exact = 1.790;
+    let hel = 2.0 * PI * a / (2.0 + (a * a + 4.0f64).sqrt());
+    println!(
+        "circular wing: CL_alpha(converged) = {cla:.4}, exact {exact}, {:+.2} %; Helmbold {hel:.4}",
+        (cla / exact - 1.0) * 100.0
+    );
+    assert!((cla / exact - 1.0).abs() < 0.01, "{cla} vs {exact}");
 }
 
 #[test]
