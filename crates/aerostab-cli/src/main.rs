@@ -3,6 +3,7 @@
 //! call the science, write tables / JSON / plots.
 
 mod commands;
+mod values;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

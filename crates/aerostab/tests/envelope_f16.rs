@@ -123,7 +123,7 @@ fn level_trims_of_table_3_6_2_and_their_eigenvalues() {
             continue;
         }
         assert_eq!(r[h["status"]], "trimmed", "{v_fts} ft/s");
-        let speed = num(&h, r, "speed");
+        let speed = num(&h, r, "speed_m_s");
         let el = num(&h, r, "elevator_deg");
         eprintln!(
             "{v_fts} ft/s: envelope V {:.2} ft/s, elevator {el:.4} deg (published {el_deg})",
@@ -157,7 +157,7 @@ fn level_trims_of_table_3_6_2_and_their_eigenvalues() {
             lt.alpha.to_degrees()
         );
         let s = stability(&linearise(&ac, lt)).unwrap();
-        let max_real = num(&h, r, "max_real_eig");
+        let max_real = num(&h, r, "max_real_eig_per_s");
         assert!(
             (s.max_real - max_real).abs() < 1e-5,
             "{v_fts}: {} vs {max_real}",
@@ -221,7 +221,7 @@ fn grid_columns_recompute_and_threads_agree() {
             let out = trim::trim_sideslip(&ac, &spec, None);
             let t = out.trim().expect("cold trim where the envelope trimmed");
             let s = stability(&linearise(&ac, t)).unwrap();
-            assert!((s.max_real - num(&h, r, "max_real_eig")).abs() < 1e-7);
+            assert!((s.max_real - num(&h, r, "max_real_eig_per_s")).abs() < 1e-7);
             assert_eq!(r[h["eig_stable"]], s.stable.to_string());
             n_beta0 += 1;
         }

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use aerostab::geometry::{self, estimate::KEYS, Estimate, FlightCase, Method};
 
 use super::CmdResult;
+use crate::values::{self, Quantity};
 
 /// Arguments of `aerostab derivatives`.
 #[derive(clap::Args)]
@@ -17,10 +18,10 @@ pub struct Args {
     /// Mach number(s), comma-separated (default: the file's Mach, else 0.2).
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     pub mach: Vec<f64>,
-    /// Pressure altitude(s) in metres, comma-separated (ISA; sets the Reynolds number of the drag
-    /// estimate).
-    #[arg(long, value_delimiter = ',', default_value = "0")]
-    pub altitude: Vec<f64>,
+    /// Pressure altitude(s), comma-separated: numbers in metres, or with a unit (`3000m`,
+    /// `10000ft`) (ISA; sets the Reynolds number of the drag estimate).
+    #[arg(long, value_delimiter = ',', default_value = "0", value_parser = values::length, allow_hyphen_values = true)]
+    pub altitude: Vec<Quantity>,
     /// Angles of attack in degrees: `FROM:TO:STEP`, or a comma-separated list.
     #[arg(long, default_value = "0", allow_hyphen_values = true)]
     pub alpha: String,
@@ -47,34 +48,6 @@ const CONTROL_COLS: [(&str, &str, &str); 3] = [
     ("rudder", "Cn", "Cn_dr"),
 ];
 
-/// Parses `FROM:TO:STEP` or `a,b,c` (degrees).
-fn parse_alphas(s: &str) -> Result<Vec<f64>, String> {
-    let s = s.trim();
-    if s.contains(':') {
-        let p: Vec<&str> = s.split(':').collect();
-        let v: Result<Vec<f64>, _> = p.iter().map(|x| x.trim().parse::<f64>()).collect();
-        let v = v.map_err(|_| format!("--alpha `{s}`: expected FROM:TO:STEP in degrees"))?;
-        if v.len() != 3 || v[2] <= 0.0 || v[1] < v[0] || !v.iter().all(|x| x.is_finite()) {
-            return Err(format!(
-                "--alpha `{s}`: expected FROM:TO:STEP with FROM ≤ TO and STEP > 0"
-            ));
-        }
-        let n = ((v[1] - v[0]) / v[2] + 1e-9).floor() as usize;
-        if n > 10_000 {
-            return Err(format!("--alpha `{s}`: more than 10000 angles"));
-        }
-        Ok((0..=n).map(|i| v[0] + i as f64 * v[2]).collect())
-    } else {
-        s.split(',')
-            .map(|x| {
-                x.trim()
-                    .parse::<f64>()
-                    .map_err(|_| format!("--alpha: `{x}` is not a number of degrees"))
-            })
-            .collect()
-    }
-}
-
 /// Runs the command.
 pub fn run(args: &Args) -> CmdResult {
     let g = geometry::read(&args.geometry)?;
@@ -89,12 +62,13 @@ pub fn run(args: &Args) -> CmdResult {
     } else {
         args.mach.clone()
     };
-    let alphas_deg = parse_alphas(&args.alpha)?;
+    let alphas_deg = values::angles_deg("--alpha", &args.alpha, 10_000)?;
     let alphas: Vec<f64> = alphas_deg.iter().map(|a| a.to_radians()).collect();
     let cases: Vec<FlightCase> = args
         .altitude
         .iter()
-        .flat_map(|&h| {
+        .map(|h| h.si(1.0))
+        .flat_map(|h| {
             machs.iter().map(move |&m| FlightCase {
                 mach: m,
                 altitude: h,

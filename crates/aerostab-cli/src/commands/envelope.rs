@@ -3,6 +3,7 @@
 //! counts and the agreement table.
 
 use super::CmdResult;
+use crate::values::{self, Quantity};
 use aerostab::criteria::CriteriaOptions;
 use aerostab::envelope::nonlinear::{ControlMode, NonlinearOptions, NonlinearSolver};
 use aerostab::envelope::{self, Axis, Grid, PointSolver, RunReport, RunSpec, SweepOptions};
@@ -30,11 +31,11 @@ pub struct Args {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub theta: f64,
     /// Altitude (pressure altitude): a number in metres, or with a unit: `3000m`, `10000ft`.
-    #[arg(long, default_value = "3000m")]
-    pub altitude: String,
-    /// Weight: a number in newtons, or with a unit: `91000N`, `20500lbf`. Default: the model's.
-    #[arg(long)]
-    pub weight: Option<String>,
+    #[arg(long, default_value = "3000m", value_parser = values::length, allow_hyphen_values = true)]
+    pub altitude: Quantity,
+    /// Weight: a number in newtons, or with a unit: `91kN`, `20500lbf`. Default: the model's.
+    #[arg(long, value_parser = values::force, allow_hyphen_values = true)]
+    pub weight: Option<Quantity>,
     /// Centre-of-gravity position, fraction of the mean aerodynamic chord. Default: the model's.
     #[arg(long)]
     pub xcg: Option<f64>,
@@ -116,56 +117,6 @@ pub fn parse_controls(text: &str) -> Result<Controls, String> {
     })
 }
 
-/// Parses a length with optional unit (`m` default, `ft`) into metres.
-pub fn parse_length_m(flag: &str, text: &str) -> Result<f64, String> {
-    parse_with_unit(flag, text, &[("m", 1.0), ("ft", aerostab::units::M_PER_FT)])
-}
-
-/// Parses a force with optional unit (`N` default, `kN`, `lbf`) into newtons.
-pub fn parse_force_n(flag: &str, text: &str) -> Result<f64, String> {
-    parse_with_unit(
-        flag,
-        text,
-        &[
-            ("N", 1.0),
-            ("kN", 1000.0),
-            ("lbf", aerostab::units::N_PER_LBF),
-        ],
-    )
-}
-
-fn parse_with_unit(flag: &str, text: &str, units: &[(&str, f64)]) -> Result<f64, String> {
-    let t = text.trim();
-    let split = t
-        .find(|c: char| c.is_ascii_alphabetic() && c != 'e' && c != 'E')
-        .unwrap_or(t.len());
-    let (num, unit) = t.split_at(split);
-    let unit = unit.trim();
-    let factor = if unit.is_empty() {
-        units[0].1
-    } else {
-        units
-            .iter()
-            .find(|(u, _)| *u == unit)
-            .map(|(_, f)| *f)
-            .ok_or_else(|| {
-                let names: Vec<&str> = units.iter().map(|u| u.0).collect();
-                format!(
-                    "{flag} `{t}`: unknown unit `{unit}` (use {})",
-                    names.join(", ")
-                )
-            })?
-    };
-    let v: f64 = num
-        .trim()
-        .parse()
-        .map_err(|_| format!("{flag} `{t}`: `{}` is not a number", num.trim()))?;
-    if !v.is_finite() {
-        return Err(format!("{flag} `{t}` is not finite"));
-    }
-    Ok(v * factor)
-}
-
 /// Runs a sweep with a progress bar that appears after one second on a terminal (indicatif
 /// draws nothing when stderr is not a terminal).
 pub fn run_with_progress<S: PointSolver>(
@@ -202,12 +153,11 @@ pub fn run(args: &Args) -> CmdResult {
         beta: Axis::parse("--beta", &args.beta)?,
     };
     let controls = parse_controls(&args.controls)?;
-    let altitude = parse_length_m("--altitude", &args.altitude)?;
-    let weight = args
-        .weight
-        .as_deref()
-        .map(|w| parse_force_n("--weight", w))
-        .transpose()?;
+    let altitude = args.altitude.si(1.0);
+    let weight = args.weight.map(|w| w.si(1.0));
+    if weight.is_some_and(|w| w <= 0.0) {
+        return Err("--weight: the weight must be positive".into());
+    }
     if let Some(sm) = args.sas_static_margin {
         if !(sm.is_finite() && (-1.0..=1.0).contains(&sm)) {
             return Err(format!(
@@ -450,10 +400,5 @@ mod tests {
         assert!(parse_controls("fixed:flaps=3").is_err());
         assert!(parse_controls("fixed:elevator=x").is_err());
         assert!(parse_controls("sometimes").is_err());
-        assert_eq!(parse_length_m("--altitude", "3000").unwrap(), 3000.0);
-        assert!((parse_length_m("--altitude", "10000ft").unwrap() - 3048.0).abs() < 1e-9);
-        assert!((parse_force_n("--weight", "20500lbf").unwrap() - 91_188.54).abs() < 0.01);
-        assert!(parse_force_n("--weight", "3kg").is_err());
-        assert!(parse_length_m("--altitude", "1e3").unwrap() == 1000.0);
     }
 }

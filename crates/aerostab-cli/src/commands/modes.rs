@@ -3,6 +3,7 @@
 //! estimated from a geometry: `aerostab modes --geometry FILE --mach M --altitude H [--alpha DEG]`.
 
 use super::CmdResult;
+use crate::values::{self, Quantity};
 use aerostab::linear::LinearModel;
 use aerostab::modes::{self, plot::ModesPlot, Mode, ModeSet, ModesReport};
 use std::fmt::Write as _;
@@ -24,9 +25,10 @@ pub struct Args {
     /// Mach number of the --geometry case.
     #[arg(long)]
     pub mach: Option<f64>,
-    /// Geopotential (pressure) altitude of the --geometry case, m.
-    #[arg(long, allow_hyphen_values = true)]
-    pub altitude: Option<f64>,
+    /// Geopotential (pressure) altitude of the --geometry case: a number in metres, or with a
+    /// unit (`3000m`, `10000ft`).
+    #[arg(long, value_parser = values::length, allow_hyphen_values = true)]
+    pub altitude: Option<Quantity>,
     /// Angle of attack of the --geometry case, deg. Default: level flight, the α at which the
     /// estimated CL equals W/(q̄S) (searched over −5…20°).
     #[arg(long, allow_hyphen_values = true)]
@@ -76,7 +78,7 @@ fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::
         "datcom" => Method::Datcom,
         other => return Err(format!("--method `{other}`: expected vlm or datcom").into()),
     };
-    let (Some(mach), Some(altitude)) = (args.mach, args.altitude) else {
+    let (Some(mach), Some(altitude)) = (args.mach, args.altitude.map(|h| h.si(1.0))) else {
         return Err("--geometry needs --mach and --altitude".into());
     };
     if !(mach.is_finite() && mach > 0.0) {

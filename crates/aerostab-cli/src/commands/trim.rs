@@ -3,6 +3,7 @@
 //! The trim arguments ([`TrimArgs`]) are shared by `linearize` and `simulate`.
 
 use super::CmdResult;
+use crate::values::{self, Quantity};
 use aerostab::model::{Aircraft, AtmosphereModel, DataPolicy};
 use aerostab::trim::{
     self, LevelOutcome, LevelSpec, SideslipOutcome, SideslipSpec, SteadyState, Trimmed, Untrimmable,
@@ -96,9 +97,9 @@ pub struct TrimArgs {
     /// True airspeed (m/s, or ft/s with --units imperial). Required unless --sideslip.
     #[arg(long, allow_hyphen_values = true)]
     pub speed: Option<f64>,
-    /// Altitude (m, or ft with --units imperial).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub altitude: f64,
+    /// Altitude: a number in m (ft with --units imperial), or with a unit: `3000m`, `10000ft`.
+    #[arg(long, default_value = "0", value_parser = values::length, allow_hyphen_values = true)]
+    pub altitude: Quantity,
     /// Sideslip, deg (held; the bank angle is then solved). With --sideslip: the chosen beta.
     #[arg(long, allow_hyphen_values = true)]
     pub beta: Option<f64>,
@@ -120,9 +121,10 @@ pub struct TrimArgs {
     /// Pitch angle, deg (with --sideslip; default 0).
     #[arg(long, allow_hyphen_values = true)]
     pub theta: Option<f64>,
-    /// Weight (N, or lbf with --units imperial; with --sideslip). Default: the model's.
-    #[arg(long, allow_hyphen_values = true)]
-    pub weight: Option<f64>,
+    /// Weight (with --sideslip): a number in N (lbf with --units imperial), or with a unit:
+    /// `91kN`, `20500lbf`. Default: the model's.
+    #[arg(long, value_parser = values::force, allow_hyphen_values = true)]
+    pub weight: Option<Quantity>,
     /// Units of lengths, speeds, masses and forces in inputs and outputs.
     #[arg(long, value_enum, default_value = "si")]
     pub units: Units,
@@ -201,7 +203,7 @@ impl TrimArgs {
         }
         let len = self.units.system().length_to_si();
         let v = self.speed? * len;
-        let h = self.altitude * len;
+        let h = self.altitude.si(len);
         if !(v.is_finite() && v > 0.0 && h.is_finite()) {
             return None;
         }
@@ -238,7 +240,7 @@ impl TrimArgs {
             }
         }
         if let Some(w) = self.weight {
-            finite("--weight", w)?;
+            let w = w.value;
             if w <= 0.0 {
                 return Err(format!(
                     "--weight {w}: weight must be positive ({})",
@@ -246,7 +248,6 @@ impl TrimArgs {
                 ));
             }
         }
-        finite("--altitude", self.altitude)?;
         finite("--turn-rate", self.turn_rate)?;
         finite("--pull-up-rate", self.pull_up_rate)?;
         angle("--gamma", self.gamma)?;
@@ -275,8 +276,8 @@ impl TrimArgs {
                 alpha: alpha * RAD_PER_DEG,
                 beta: beta * RAD_PER_DEG,
                 theta: self.theta.unwrap_or(0.0) * RAD_PER_DEG,
-                altitude: self.altitude * len,
-                weight: self.weight.map(|w| w * u.force_to_si()),
+                altitude: self.altitude.si(len),
+                weight: self.weight.map(|w| w.si(u.force_to_si())),
             };
             Ok(match trim::trim_sideslip(ac, &spec, None) {
                 SideslipOutcome::Trimmed(t) => Ok(AnyTrim::Sideslip(t)),
@@ -291,7 +292,7 @@ impl TrimArgs {
                 .ok_or("give --speed (or --sideslip with --alpha/--beta)")?;
             let spec = LevelSpec {
                 speed: speed * len,
-                altitude: self.altitude * len,
+                altitude: self.altitude.si(len),
                 gamma: self.gamma * RAD_PER_DEG,
                 beta: self.beta.map(|b| b * RAD_PER_DEG),
                 turn_rate: self.turn_rate,

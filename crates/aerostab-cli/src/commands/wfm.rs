@@ -3,6 +3,7 @@
 //! write `wfm.csv`, `summary.json` and the plots.
 
 use super::CmdResult;
+use crate::values::{self, Quantity};
 use aerostab::geometry::Method;
 use aerostab::units::RAD_PER_DEG;
 use aerostab::wfm::case::LateralControl;
@@ -29,9 +30,10 @@ pub struct Args {
     /// Mach numbers, comma-separated (default: the table's [condition] mach).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub mach: Vec<f64>,
-    /// Geopotential altitudes in metres, comma-separated (default: the table's [condition]).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    pub altitude: Vec<f64>,
+    /// Geopotential altitudes, comma-separated: numbers in metres, or with a unit (`3000m`,
+    /// `10000ft`) (default: the table's [condition]).
+    #[arg(long, value_delimiter = ',', value_parser = values::length, allow_hyphen_values = true)]
+    pub altitude: Vec<Quantity>,
     /// Angles of attack in degrees: `FROM:TO:STEP` or a comma-separated list
     /// (default: the table's α when it has a single one).
     #[arg(long, allow_hyphen_values = true)]
@@ -67,34 +69,6 @@ pub struct Args {
     pub no_plots: bool,
 }
 
-fn parse_alpha(text: &str) -> Result<Vec<f64>, String> {
-    let bad = |s: &str| format!("--alpha `{text}`: `{s}` is not a number");
-    let num = |s: &str| {
-        s.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| bad(s))
-    };
-    let parts: Vec<&str> = text.split(':').collect();
-    let deg = match parts.as_slice() {
-        [from, to, step] => {
-            let (a, b, h) = (num(from)?, num(to)?, num(step)?);
-            if h <= 0.0 || b < a {
-                return Err(format!("--alpha `{text}`: need FROM ≤ TO and STEP > 0"));
-            }
-            let n = ((b - a) / h + 1e-9).floor() as usize;
-            if n > 100_000 {
-                return Err(format!("--alpha `{text}`: too many points"));
-            }
-            (0..=n).map(|i| a + h * i as f64).collect()
-        }
-        [_] => text.split(',').map(num).collect::<Result<Vec<_>, _>>()?,
-        _ => return Err(format!("--alpha `{text}`: expected FROM:TO:STEP or a list")),
-    };
-    Ok(deg.into_iter().map(|d| d * RAD_PER_DEG).collect())
-}
-
 /// Runs `aerostab wfm`.
 pub fn run(args: &Args) -> CmdResult {
     let (table, geom) = match (&args.model, &args.geometry) {
@@ -122,10 +96,13 @@ pub fn run(args: &Args) -> CmdResult {
             }
         }
     } else {
-        args.altitude.clone()
+        args.altitude.iter().map(|h| h.si(1.0)).collect()
     };
     let alphas = match (&args.alpha, &table) {
-        (Some(t), _) => parse_alpha(t)?,
+        (Some(t), _) => values::angles_deg("--alpha", t, 100_000)?
+            .into_iter()
+            .map(|d| d * RAD_PER_DEG)
+            .collect(),
         (None, Some(table)) if table.alphas().len() == 1 => table.alphas(),
         _ => return Err("no --alpha given and the model has no single angle of attack".into()),
     };

@@ -11,8 +11,8 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
 
-/// CSV header (the order of the columns). Units: angles in degrees, `speed` m/s, `qbar` Pa,
-/// `max_real_eig` 1/s, `n_dyn`, `m_dyn`, `kalviste_x` 1/s², the dynamic-moment partials
+/// CSV header (the order of the columns). Units: angles in degrees, `speed_m_s` m/s, `qbar_pa` Pa,
+/// `max_real_eig_per_s` 1/s, `n_dyn`, `m_dyn`, `kalviste_x` 1/s², the dynamic-moment partials
 /// 1/s² per rad, `kalviste_y`, `kalviste_disc` 1/s⁴, `cn_beta_dyn`, `cn_beta`, `cl_beta` per rad.
 pub const CSV_COLUMNS: [&str; 29] = [
     "alpha_deg",
@@ -23,9 +23,9 @@ pub const CSV_COLUMNS: [&str; 29] = [
     "aileron_deg",
     "rudder_deg",
     "phi_deg",
-    "speed",
+    "speed_m_s",
     "thrust_coefficient",
-    "max_real_eig",
+    "max_real_eig_per_s",
     "eig_stable",
     "critical_mode",
     "n_beta_dyn",
@@ -38,7 +38,7 @@ pub const CSV_COLUMNS: [&str; 29] = [
     "kalviste_stable",
     "cn_beta_dyn",
     "cn_beta_dyn_stable",
-    "qbar",
+    "qbar_pa",
     "cn_beta",
     "cl_beta",
     "n_dyn",
@@ -59,10 +59,10 @@ pub fn column_units() -> BTreeMap<&'static str, &'static str> {
     ] {
         m.insert(c, "deg");
     }
-    m.insert("speed", "m/s (true airspeed)");
-    m.insert("qbar", "Pa");
+    m.insert("speed_m_s", "m/s (true airspeed)");
+    m.insert("qbar_pa", "Pa");
     m.insert("thrust_coefficient", "T/(qbar S)");
-    m.insert("max_real_eig", "1/s");
+    m.insert("max_real_eig_per_s", "1/s");
     for c in ["n_dyn", "m_dyn", "kalviste_x"] {
         m.insert(c, "1/s^2");
     }
