@@ -151,6 +151,11 @@ pub enum Mode {
     /// Lateral complex pair dominated by roll and bank with little sideslip: the coupled
     /// roll–spiral oscillation (lateral phugoid).
     RollSpiralOscillation,
+    /// A longitudinal root the rules cannot name (strong coupling: an unusual count of
+    /// longitudinal roots).
+    LongitudinalOther,
+    /// A lateral root the rules cannot name.
+    LateralOther,
 }
 
 impl Mode {
@@ -163,7 +168,25 @@ impl Mode {
             Mode::Spiral => "spiral",
             Mode::DutchRoll => "dutch_roll",
             Mode::RollSpiralOscillation => "roll_spiral_oscillation",
+            Mode::LongitudinalOther => "longitudinal_other",
+            Mode::LateralOther => "lateral_other",
         }
+    }
+
+    /// The mode of a [`crate::modes::Mode::name`]; `None` for an unknown name.
+    pub fn from_name(name: &str) -> Option<Mode> {
+        [
+            Mode::ShortPeriod,
+            Mode::Phugoid,
+            Mode::Roll,
+            Mode::Spiral,
+            Mode::DutchRoll,
+            Mode::RollSpiralOscillation,
+            Mode::LongitudinalOther,
+            Mode::LateralOther,
+        ]
+        .into_iter()
+        .find(|m| m.name() == name)
     }
 }
 
@@ -281,8 +304,8 @@ fn eigenvector8(a: &SMatrix<f64, 8, 8>, lambda: C64) -> Option<SVector<C64, 8>> 
 /// Participation shares of eigenvector `v` (eigenvalue `lambda`) at trim speed `v0`:
 /// amplitudes made comparable as ū = ΔV/V, angles in rad, rates divided by |λ| (the angle
 /// they integrate to). Returns (longitudinal share of the squared amplitudes, sideslip share
-/// |v_β|/(|v_β| + |v_φ|), |α| ≥ |ū| test for the short period).
-fn shares(v: &SVector<C64, 8>, lambda: C64, v0: f64) -> (f64, f64, bool) {
+/// |v_β|/(|v_β| + |v_φ|)).
+fn shares(v: &SVector<C64, 8>, lambda: C64, v0: f64) -> (f64, f64) {
     let w = lambda.norm().max(1e-3);
     let amp = [
         v[0].norm() / v0.max(1e-6),
@@ -300,7 +323,7 @@ fn shares(v: &SVector<C64, 8>, lambda: C64, v0: f64) -> (f64, f64, bool) {
     // Sideslip share |v_β|/(|v_β| + |v_φ|), as in crate::modes (r/|λ| is left out: in slow
     // modes it is the heading change, large in the spiral mode without any sideslip).
     let dir = amp[4] / (amp[4] + amp[7]).max(1e-300);
-    (lon / (lon + lat).max(1e-300), dir, sq[1] >= sq[0])
+    (lon / (lon + lat).max(1e-300), dir)
 }
 
 /// The eigenvalue verdict without mode naming (the cheap path for dense α–β sweeps):
@@ -329,24 +352,22 @@ pub fn verdict(lin: &Linearisation) -> crate::Result<Verdict> {
 /// Eigenvalues of the linearisation (balanced, bounded Schur via [`eigen::eigenvalues`]), the
 /// stability verdict and the mode of every eigenvalue.
 ///
-/// Mode naming (documented heuristic): an eigenvalue is longitudinal when the longitudinal
-/// states carry most of its normalised eigenvector (ΔV/V, α, q/|λ|, θ against β, r/|λ|,
-/// p/|λ|, φ); longitudinal: short period when |Δα| ≥ |ΔV/V|, otherwise phugoid, then settled
-/// by frequency among the longitudinal roots (`name_longitudinal`: the faster pair is the
-/// short period; real roots next to a pair are the other, split mode); lateral: see
-/// `name_lateral` (complex pairs by sideslip share, real roots by speed).
+/// Mode naming: each eigenvalue's normalised eigenvector (ΔV/V, α, q/|λ|, θ against β, r/|λ|,
+/// p/|λ|, φ) gives its longitudinal share and its sideslip share |v_β|/(|v_β| + |v_φ|); the
+/// names then come from [`crate::modes::identify_coupled`], the same rules `aerostab modes`
+/// and `aerostab linearize` apply (METHODS.md §9), so the envelope's `critical_mode` and the
+/// mode tables never disagree.
 pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
     let ev = eigen::eigenvalues(&lin.a)?;
     let v0 = lin.x0[0];
     let mut info = [ModeInfo {
-        mode: Mode::Phugoid,
+        mode: Mode::LateralOther,
         eigenvalue: C64::new(0.0, 0.0),
         natural_frequency: 0.0,
         damping_ratio: 0.0,
         longitudinal_share: 0.0,
         directional_share: 0.0,
     }; 8];
-    let mut lateral = [false; 8];
     let mut k = 0;
     while k < 8 {
         let lam = ev[k];
@@ -356,20 +377,10 @@ pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
         let vec = eigenvector8(&lin.a, lam).ok_or_else(|| {
             crate::Error::numerical("mode identification", format!("no eigenvector for {lam}"))
         })?;
-        let (lon, dir, alpha_dominant) = shares(&vec, lam, v0);
-        let mode = if lon >= 0.5 {
-            if alpha_dominant {
-                Mode::ShortPeriod
-            } else {
-                Mode::Phugoid
-            }
-        } else {
-            lateral[k] = true;
-            Mode::Spiral // provisional, settled below
-        };
+        let (lon, dir) = shares(&vec, lam, v0);
         let wn = lam.norm();
         let mi = ModeInfo {
-            mode,
+            mode: Mode::LateralOther,
             eigenvalue: lam,
             natural_frequency: wn,
             damping_ratio: if wn > 0.0 { -lam.re / wn } else { 0.0 },
@@ -382,14 +393,12 @@ pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
                 eigenvalue: ev[k + 1],
                 ..mi
             };
-            lateral[k + 1] = lateral[k];
             k += 2;
         } else {
             k += 1;
         }
     }
-    name_lateral(&mut info, &lateral);
-    name_longitudinal(&mut info, &lateral);
+    name_modes(&mut info);
     let least = ev[0];
     Ok(Stability {
         eigenvalues: ev,
@@ -401,169 +410,33 @@ pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
     })
 }
 
-/// Names the lateral eigenvalues among `info` (flags in `lateral`) by the rules of
-/// [`crate::modes`]: with two complex pairs, the one with the larger sideslip share is the
-/// Dutch roll and the other the roll–spiral oscillation; one complex pair is the Dutch roll
-/// and of the real roots the fastest is the roll, the slowest the spiral mode; four real
-/// roots → fastest roll, slowest spiral, the middle two the split Dutch roll.
-fn name_lateral(info: &mut [ModeInfo; 8], lateral: &[bool; 8]) {
-    let mut pairs: [usize; 4] = [0; 4];
-    let mut np = 0;
-    let mut reals: [usize; 8] = [0; 8];
-    let mut nr = 0;
-    for i in 0..8 {
-        if !lateral[i] {
-            continue;
-        }
-        if info[i].eigenvalue.im > 1e-12 && np < 4 {
-            pairs[np] = i;
-            np += 1;
-        } else if info[i].eigenvalue.im.abs() <= 1e-12 {
-            reals[nr] = i;
-            nr += 1;
-        }
-    }
-    let set_pair = |info: &mut [ModeInfo; 8], i: usize, m: Mode| {
-        info[i].mode = m;
-        let lam = info[i].eigenvalue;
-        for (j, other) in info.iter_mut().enumerate() {
-            if j != i && (other.eigenvalue - lam.conj()).norm() <= 1e-9 * (1.0 + lam.norm()) {
-                other.mode = m;
-            }
-        }
-    };
-    match np {
-        0 => {}
-        1 => set_pair(info, pairs[0], Mode::DutchRoll),
-        _ => {
-            let (dr, rs) = if info[pairs[0]].directional_share >= info[pairs[1]].directional_share {
-                (pairs[0], pairs[1])
+/// Names every eigenvalue of `info` by [`crate::modes::identify_coupled`] on its shares.
+fn name_modes(info: &mut [ModeInfo; 8]) {
+    let coupled: Vec<crate::modes::CoupledEigenvalue> = info
+        .iter()
+        .map(|m| crate::modes::CoupledEigenvalue {
+            value: m.eigenvalue,
+            longitudinal_share: m.longitudinal_share,
+            sideslip_share: m.directional_share,
+        })
+        .collect();
+    let (lon, lat) = crate::modes::identify_coupled(&coupled);
+    for m in info.iter_mut() {
+        let lam = m.eigenvalue;
+        let tol = 1e-9 * (1.0 + lam.norm());
+        let lateral = m.longitudinal_share < 0.5;
+        let named = lon.iter().chain(lat.iter()).find(|g| {
+            g.eigenvalues
+                .iter()
+                .any(|e| (C64::new(e[0], e[1]) - lam).norm() <= tol)
+        });
+        m.mode = named
+            .and_then(|g| Mode::from_name(&g.name))
+            .unwrap_or(if lateral {
+                Mode::LateralOther
             } else {
-                (pairs[1], pairs[0])
-            };
-            set_pair(info, dr, Mode::DutchRoll);
-            set_pair(info, rs, Mode::RollSpiralOscillation);
-        }
-    }
-    let reals = &mut reals[..nr];
-    // by decreasing speed |λ|
-    reals.sort_by(|&a, &b| {
-        info[b]
-            .natural_frequency
-            .partial_cmp(&info[a].natural_frequency)
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
-    match reals.len() {
-        0 => {}
-        1 => {
-            // a lone real root: roll if fast, spiral if slow
-            info[reals[0]].mode = if info[reals[0]].natural_frequency > 0.5 {
-                Mode::Roll
-            } else {
-                Mode::Spiral
-            };
-        }
-        n => {
-            info[reals[0]].mode = Mode::Roll;
-            info[reals[n - 1]].mode = Mode::Spiral;
-            for &i in &reals[1..n - 1] {
-                info[i].mode = if np == 0 {
-                    Mode::DutchRoll
-                } else {
-                    Mode::Spiral
-                };
-            }
-        }
-    }
-}
-
-/// Names the longitudinal eigenvalues (those not flagged in `lateral`) by the rules of
-/// [`crate::modes`]: two complex pairs → the faster is the short period, the slower the
-/// phugoid; one pair and two real roots → the pair is the short period when |λ_pair| ≥
-/// √|r1 r2|, else the phugoid, and the real roots are the other (split) mode; four real roots
-/// → the two fastest are the split short period, the two slowest the split phugoid. Other
-/// counts (strong coupling): a pair is named by α-dominance (|Δα| ≥ |ΔV/V|).
-fn name_longitudinal(info: &mut [ModeInfo; 8], lateral: &[bool; 8]) {
-    let mut pairs = [0usize; 4];
-    let mut np = 0;
-    let mut reals = [0usize; 8];
-    let mut nr = 0;
-    for i in 0..8 {
-        if lateral[i] {
-            continue;
-        }
-        let im = info[i].eigenvalue.im;
-        if im > 1e-12 && np < 4 {
-            pairs[np] = i;
-            np += 1;
-        } else if im.abs() <= 1e-12 {
-            reals[nr] = i;
-            nr += 1;
-        }
-    }
-    let set_pair = |info: &mut [ModeInfo; 8], i: usize, m: Mode| {
-        let lam = info[i].eigenvalue;
-        for other in info.iter_mut() {
-            if (other.eigenvalue - lam).norm() <= 1e-9 * (1.0 + lam.norm())
-                || (other.eigenvalue - lam.conj()).norm() <= 1e-9 * (1.0 + lam.norm())
-            {
-                other.mode = m;
-            }
-        }
-    };
-    match (np, nr) {
-        (2, _) => {
-            let (fast, slow) =
-                if info[pairs[0]].natural_frequency >= info[pairs[1]].natural_frequency {
-                    (pairs[0], pairs[1])
-                } else {
-                    (pairs[1], pairs[0])
-                };
-            set_pair(info, fast, Mode::ShortPeriod);
-            set_pair(info, slow, Mode::Phugoid);
-        }
-        (1, 2) => {
-            // crate::modes rule: the pair is the short period when |λ_pair| ≥ √|r1 r2|
-            let (r1, r2) = (info[reals[0]].eigenvalue.re, info[reals[1]].eigenvalue.re);
-            let sp = info[pairs[0]].natural_frequency >= (r1 * r2).abs().sqrt();
-            let (pm, other) = if sp {
-                (Mode::ShortPeriod, Mode::Phugoid)
-            } else {
-                (Mode::Phugoid, Mode::ShortPeriod)
-            };
-            set_pair(info, pairs[0], pm);
-            info[reals[0]].mode = other;
-            info[reals[1]].mode = other;
-        }
-        (1, _) => {
-            let pm = info[pairs[0]].mode;
-            set_pair(info, pairs[0], pm);
-            let other = if pm == Mode::ShortPeriod {
-                Mode::Phugoid
-            } else {
-                Mode::ShortPeriod
-            };
-            for &i in &reals[..nr] {
-                info[i].mode = other;
-            }
-        }
-        (0, n) if n >= 4 => {
-            let r = &mut reals[..nr];
-            r.sort_by(|&a, &b| {
-                info[b]
-                    .natural_frequency
-                    .partial_cmp(&info[a].natural_frequency)
-                    .unwrap_or(std::cmp::Ordering::Equal)
+                Mode::LongitudinalOther
             });
-            for (k, &i) in r.iter().enumerate() {
-                info[i].mode = if k < 2 {
-                    Mode::ShortPeriod
-                } else {
-                    Mode::Phugoid
-                };
-            }
-        }
-        _ => {}
     }
 }
 

@@ -357,31 +357,95 @@ pub struct CoupledEigenvalue {
     pub sideslip_share: f64,
 }
 
-/// Names the modes of a coupled model: each eigenvalue goes to the longitudinal set when its
-/// `longitudinal_share` ≥ 0.5 (a conjugate pair follows its +Im member), then the
-/// longitudinal and lateral rules of this module apply to the two sets.
-/// Returns (longitudinal modes, lateral modes).
-pub fn identify_coupled(eigs: &[CoupledEigenvalue]) -> (Vec<Mode>, Vec<Mode>) {
-    let mut lon = Vec::new();
-    let mut lat = Vec::new();
+/// Splits the eigenvalues of a coupled model (e.g. the 8-state equations) into a longitudinal
+/// and a lateral set.
+///
+/// First a root is longitudinal when its `longitudinal_share` ≥ 0.5 (a conjugate pair follows
+/// its +Im member). In strongly coupled flight (steady sideslip with bank, high α) the slow
+/// longitudinal modes carry bank and roll in their eigenvectors and this leaves more than four
+/// roots in the lateral set of an 8-root model. Then the lateral set keeps the roots the
+/// lateral modes need — the pair with the largest sideslip share (Dutch roll) and the fastest
+/// and slowest real roots (roll, spiral) — and the rest go to the longitudinal set, whose rules
+/// name them (short period, phugoid, or their split real roots). On the F-16 at α 0°, β 5°
+/// (φ 35°) this continues the β = 0 modes: the split short period (0.545, −3.42 at β = 0)
+/// becomes (0.815, −2.64), the phugoid (−0.012 ± 0.074i) becomes −0.021 ± 0.059i.
+/// Other counts are left as the threshold gives them (the rules then call what they cannot
+/// name `longitudinal_other` / `lateral_other`).
+///
+/// Returns (longitudinal, lateral) eigenvalues, each in the order given.
+pub fn split_coupled(eigs: &[CoupledEigenvalue]) -> (Vec<C64>, Vec<C64>) {
     let find = |l: C64| {
         eigs.iter()
             .min_by(|a, b| (a.value - l).norm().total_cmp(&(b.value - l).norm()))
             .copied()
     };
-    for e in eigs {
-        // the representative of a pair is the +Im member
-        let rep = if is_real(e.value) || e.value.im > 0.0 {
+    let rep = |e: &CoupledEigenvalue| {
+        if is_real(e.value) || e.value.im > 0.0 {
             *e
         } else {
             find(e.value.conj()).unwrap_or(*e)
-        };
-        if rep.longitudinal_share >= 0.5 {
+        }
+    };
+    let mut is_lon: Vec<bool> = eigs
+        .iter()
+        .map(|e| rep(e).longitudinal_share >= 0.5)
+        .collect();
+    let n_lat = is_lon.iter().filter(|&&l| !l).count();
+    if eigs.len() == 8 && n_lat > 4 {
+        let lateral: Vec<usize> = (0..eigs.len()).filter(|&i| !is_lon[i]).collect();
+        // the Dutch roll: the lateral pair (+Im member) with the largest sideslip share
+        let dutch_roll = lateral
+            .iter()
+            .copied()
+            .filter(|&i| !is_real(eigs[i].value) && eigs[i].value.im > 0.0)
+            .max_by(|&a, &b| eigs[a].sideslip_share.total_cmp(&eigs[b].sideslip_share));
+        let mut reals: Vec<usize> = lateral
+            .iter()
+            .copied()
+            .filter(|&i| is_real(eigs[i].value))
+            .collect();
+        reals.sort_by(|&a, &b| eigs[b].value.re.abs().total_cmp(&eigs[a].value.re.abs()));
+        if let (Some(dr), true) = (dutch_roll, reals.len() >= 2) {
+            let dr_value = eigs[dr].value;
+            let keep = |i: usize| {
+                let l = eigs[i].value;
+                i == reals[0]
+                    || i == reals[reals.len() - 1]
+                    || (l - dr_value).norm() <= 1e-9 * (1.0 + l.norm())
+                    || (l - dr_value.conj()).norm() <= 1e-9 * (1.0 + l.norm())
+            };
+            let kept = lateral.iter().filter(|&&i| keep(i)).count();
+            if kept == 4 {
+                for &i in &lateral {
+                    if !keep(i) {
+                        is_lon[i] = true;
+                    }
+                }
+            }
+        }
+    }
+    let mut lon = Vec::new();
+    let mut lat = Vec::new();
+    for (e, l) in eigs.iter().zip(is_lon) {
+        if l {
             lon.push(e.value);
         } else {
             lat.push(e.value);
         }
     }
+    (lon, lat)
+}
+
+/// Names the modes of a coupled model: [`split_coupled`] forms the longitudinal and lateral
+/// sets, then the longitudinal and lateral rules of this module apply to them.
+/// Returns (longitudinal modes, lateral modes).
+pub fn identify_coupled(eigs: &[CoupledEigenvalue]) -> (Vec<Mode>, Vec<Mode>) {
+    let find = |l: C64| {
+        eigs.iter()
+            .min_by(|a, b| (a.value - l).norm().total_cmp(&(b.value - l).norm()))
+            .copied()
+    };
+    let (lon, lat) = split_coupled(eigs);
     let share = |l: C64| find(l).map(|e| e.sideslip_share).unwrap_or(0.0);
     (identify_longitudinal(&lon), identify_lateral(&lat, share))
 }

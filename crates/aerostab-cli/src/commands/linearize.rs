@@ -4,7 +4,7 @@
 
 use super::trim::{trim_json, units_json, TrimArgs};
 use super::CmdResult;
-use aerostab::linearise::{self, ModeInfo, Stability, INPUT_NAMES, INPUT_UNITS};
+use aerostab::linearise::{self, Stability, INPUT_NAMES, INPUT_UNITS};
 use aerostab::modes::{self, CoupledEigenvalue, ModeSet};
 use serde_json::{json, Value};
 
@@ -32,17 +32,14 @@ pub fn modes_json(st: &Stability) -> Result<Value, serde_json::Error> {
         })
         .collect();
     let (lon, lat) = modes::identify_coupled(&coupled);
-    let set = |m: &[ModeInfo], want_lon: bool, modes: Vec<modes::Mode>| ModeSet {
-        eigenvalues: m
-            .iter()
-            .filter(|x| (x.longitudinal_share >= 0.5) == want_lon)
-            .map(|x| [x.eigenvalue.re, x.eigenvalue.im])
-            .collect(),
+    let (lon_eigs, lat_eigs) = modes::split_coupled(&coupled);
+    let set = |eigs: Vec<aerostab::eigen::C64>, modes: Vec<modes::Mode>| ModeSet {
+        eigenvalues: eigs.iter().map(|l| [l.re, l.im]).collect(),
         modes,
     };
     Ok(json!({
-        "longitudinal": serde_json::to_value(set(&st.modes, true, lon))?,
-        "lateral": serde_json::to_value(set(&st.modes, false, lat))?,
+        "longitudinal": serde_json::to_value(set(lon_eigs, lon))?,
+        "lateral": serde_json::to_value(set(lat_eigs, lat))?,
     }))
 }
 
