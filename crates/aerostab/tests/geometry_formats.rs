@@ -231,6 +231,18 @@ fn non_finite_toml_values_are_rejected() {
         "[mass]\nmass = nan\nixx = 1.0\niyy = 1.0\nizz = 1.0\n{GOOD}"
     ));
     assert!(e.contains("mass.mass"), "{e}");
+    // Negative inertia, and an inertia tensor that is not positive definite (Ixz² ≥ Ixx Izz).
+    let e = err(&format!(
+        "[mass]\nmass = 10.0\nixx = -1.0\niyy = 1.0\nizz = 1.0\n{GOOD}"
+    ));
+    assert!(e.contains("bad.toml") && e.contains("mass.ixx"), "{e}");
+    let e = err(&format!(
+        "[mass]\nmass = 10.0\nixx = 1.0\niyy = 1.0\nizz = 1.0\nixz = 2.0\n{GOOD}"
+    ));
+    assert!(
+        e.contains("mass.ixz") && e.contains("positive definite"),
+        "{e}"
+    );
     let e = err(&format!(
         "{GOOD}[[surface.control]]\nname = \"aileron\"\nhinge = 0.75\nspan = [0.5, 1.5]\ngain = nan\n"
     ));

@@ -137,20 +137,10 @@ pub struct Fuselage {
     pub line: Option<usize>,
 }
 
-/// Mass properties (SI, body axes about the centre of gravity).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct MassProperties {
-    /// Mass, kg.
-    pub mass: f64,
-    /// Roll inertia Ixx, kg m².
-    pub ixx: f64,
-    /// Pitch inertia Iyy, kg m².
-    pub iyy: f64,
-    /// Yaw inertia Izz, kg m².
-    pub izz: f64,
-    /// Product of inertia Ixz (body axes x forward, z down), kg m².
-    pub ixz: f64,
-}
+/// Mass properties of a geometry (SI, body axes about the centre of gravity): the linear
+/// core's [`crate::linear::MassProperties`], so a geometry's mass goes to the linear models
+/// unchanged.
+pub use crate::linear::MassProperties;
 
 /// A complete aircraft geometry.
 #[derive(Debug, Clone, PartialEq)]
@@ -219,29 +209,14 @@ impl Geometry {
             }
         }
         if let Some(m) = &self.mass {
-            for (k, v) in [
-                ("mass", m.mass),
-                ("ixx", m.ixx),
-                ("iyy", m.iyy),
-                ("izz", m.izz),
-            ] {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(Error::input(
-                        p,
-                        None,
-                        format!("mass.{k}"),
-                        format!("must be a positive number, got {v}"),
-                    ));
+            // the linear core's checks (positive m, Ixx, Iyy, Izz; Ixz² < Ixx Izz), in the
+            // file's terms
+            m.validate().map_err(|e| match e {
+                Error::InvalidValue { what, message } => {
+                    Error::input(p, None, format!("mass.{what}"), message)
                 }
-            }
-            if !m.ixz.is_finite() {
-                return Err(Error::input(
-                    p,
-                    None,
-                    "mass.ixz",
-                    format!("must be finite, got {}", m.ixz),
-                ));
-            }
+                other => other,
+            })?;
         }
         if self.surfaces.is_empty() {
             return Err(Error::input(
