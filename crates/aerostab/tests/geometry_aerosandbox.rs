@@ -10,7 +10,10 @@
 use std::path::Path;
 use std::process::Command;
 
-use aerostab::geometry::{self, lattice::Lattice};
+use aerostab::geometry::{
+    self,
+    lattice::{Lattice, LatticeOptions},
+};
 
 #[path = "support/wings.rs"]
 mod wings;
@@ -134,12 +137,15 @@ fn wing_tail_against_aerosandbox() {
 
 #[test]
 fn rectangular_wings_against_aerosandbox() {
-    // Flat rectangular wings, A = 2, 4, 6, 8 (the aspect ratios where our lattice sits 5–7 %
-    // below Helmbold's formula, see geometry_vlm.rs): AeroSandbox's lattice on the same
-    // panelling (4 chordwise, uniform; 40 and 80 cosine strips per half span) and both
-    // extrapolated to infinitely many strips (Richardson, first order: 2 f(80) − f(40)).
-    // Tolerance 0.5 % on each (measured ≤ 0.05 %): an independent implementation converging to
-    // the same lifting-surface slopes.
+    // Flat rectangular wings, A = 2, 4, 6, 8 (the aspect ratios where the converged lattice
+    // sits 5–7 % below Helmbold's formula, see geometry_vlm.rs). AeroSandbox's lattice on 4
+    // uniform chordwise panels and 40 and 80 cosine strips per half span, extrapolated to
+    // infinitely many strips (Richardson, first order: 2 f(80) − f(40)), against
+    // - our textbook lattice (LatticeOptions::QUARTER_CHORD, the scheme AeroSandbox implements)
+    //   on the same panels and extrapolated the same way: an implementation check;
+    // - our default AVL layout at 40 strips: its spanwise control stations make it converged
+    //   already (geometry_vlm.rs), so it must equal AeroSandbox's extrapolated slope.
+    // Tolerance 0.5 % on each (measured ≤ 0.02 %).
     let aspects = ["2", "4", "6", "8"];
     let mut slopes = Vec::new();
     for ns in [40usize, 80] {
@@ -150,25 +156,32 @@ fn rectangular_wings_against_aerosandbox() {
         };
         slopes.push(r["CLa"].clone());
     }
+    let slope = |a: f64, ns: usize, opts: &LatticeOptions| {
+        let g = wings::rectangular(a, 4, ns);
+        Lattice::with_options(&g, 0.0, opts)
+            .unwrap()
+            .derivatives(0.0)
+            .0["CLa"]
+    };
     let mut failures = Vec::new();
     for a in aspects {
+        let av: f64 = a.parse().unwrap();
         let ours: Vec<f64> = [40usize, 80]
             .iter()
-            .map(|&ns| {
-                let g = wings::rectangular(a.parse().unwrap(), 4, ns);
-                Lattice::new(&g, 0.0).unwrap().derivatives(0.0).0["CLa"]
-            })
+            .map(|&ns| slope(av, ns, &LatticeOptions::QUARTER_CHORD))
             .collect();
         let theirs: Vec<f64> = slopes.iter().map(|s| s[a].as_f64().unwrap()).collect();
         let rich = |v: &[f64]| 2.0 * v[1] - v[0];
+        let avl40 = slope(av, 40, &LatticeOptions::AVL);
         for (what, x, y) in [
             ("40 strips", ours[0], theirs[0]),
             ("80 strips", ours[1], theirs[1]),
             ("extrapolated", rich(&ours), rich(&theirs)),
+            ("AVL layout 40", avl40, rich(&theirs)),
         ] {
             let rel = x / y - 1.0;
             println!(
-                "rectangular A = {a}, {what:12}: aerostab {x:.5}  AeroSandbox {y:.5}  {:+.3} % (tol 0.5 %)",
+                "rectangular A = {a}, {what:13}: aerostab {x:.5}  AeroSandbox {y:.5}  {:+.3} % (tol 0.5 %)",
                 rel * 100.0
             );
             if rel.is_nan() || rel.abs() > 0.005 {

@@ -76,18 +76,22 @@ fn elliptic_wing_converges_to_lifting_line() {
     );
 }
 
-/// CL_alpha of the rectangular wing of aspect ratio `a` extrapolated to infinitely many spanwise
-/// strips: the lattice converges at first order in the strip count (successive differences
-/// halve; checked here to lie within 1.8…2.2), so Richardson's extrapolation is
-/// CLα(∞) ≈ 2 CLα(2n) − CLα(n). Four chordwise panels: refining to 16 moves CLα by < 0.15 %.
+/// A lift slope extrapolated to infinitely many spanwise strips from `f(n)`, `f(2n)`, `f(4n)`:
+/// when the last two agree to 1e-4 the value is taken as converged (AVL's spanwise control
+/// stations, the default layout, converge that fast on these wings); otherwise the differences
+/// must shrink (ratio r > 1.5) and the limit is f(4n) + (f(4n) − f(2n))/(r − 1) (Richardson
+/// with the observed order; r ≈ 2, first order, for mid-span control points).
 fn converged(f: impl Fn(usize) -> f64, n: usize, what: &str) -> f64 {
     let c = [f(n), f(2 * n), f(4 * n)];
+    if (c[2] - c[1]).abs() <= 1e-4 * c[2].abs() {
+        return c[2];
+    }
     let ratio = (c[0] - c[1]) / (c[1] - c[2]);
     assert!(
-        (1.8..2.2).contains(&ratio),
-        "{what}: not in the first-order regime, differences ratio {ratio} ({c:?})"
+        ratio > 1.5,
+        "{what}: not converging, differences ratio {ratio} ({c:?})"
     );
-    2.0 * c[2] - c[1]
+    c[2] + (c[2] - c[1]) / (ratio - 1.0)
 }
 
 /// Prandtl's lifting line for a flat rectangular wing of aspect ratio `a` (section slope
@@ -109,7 +113,8 @@ fn rectangular_lifting_line(a: f64) -> f64 {
 
 #[test]
 fn rectangular_wings_against_helmbold_and_lifting_line() {
-    // Converged lattice slopes (Richardson over 40/80/160 strips per half span) against:
+    // Converged lattice slopes (40/80/160 cosine strips per half span, see `converged`; with
+    // AVL's control stations 40 strips already agree with 160 to 1e-4) against:
     // - Helmbold / DATCOM 4.1.3.2, 2πA/(2 + √(A² + 4)), within 3 % for A ≤ 1. The formula
     //   is exact in both limits (slender wing πA/2, lifting line) and interpolates between them
     //   for elliptic loading. A rectangular wing's lifting-surface slope falls below it between
@@ -161,8 +166,8 @@ fn rectangular_wings_against_helmbold_and_lifting_line() {
 #[test]
 fn circular_wing_against_exact_lifting_surface() {
     // The circular wing (A = 4/π) is the planform with an exact linear lifting-surface solution
-    // (Kinner 1937; Jordan 1973): CLα = 1.790 per rad. Converged lattice (Richardson over
-    // 40/80/160 strips, 4 chordwise panels): measured 1.7805 (−0.5 %); tolerance 1 %.
+    // (Kinner 1937; Jordan 1973): CLα = 1.790 per rad. Converged lattice (40/80/160 strips,
+    // Richardson, 4 chordwise panels): measured 1.7804 (−0.5 %); tolerance 1 %.
     // Helmbold's formula gives 1.830 (+2.2 %) here.
     let a = 4.0 / PI;
     let cla = converged(

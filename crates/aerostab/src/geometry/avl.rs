@@ -219,6 +219,7 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
     let mut scale = [1.0; 3];
     let mut trans = [0.0; 3];
     let mut angle = 0.0;
+    let mut component = None;
     let mut raw: Vec<Section> = Vec::new();
     while let Some((l, s)) = ln.peek().cloned() {
         match keyword(&s).as_str() {
@@ -241,14 +242,30 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
                 ln.pos += 1;
                 angle = ln.numbers("ANGLE", 1)?.1[0].to_radians();
             }
-            "COMP" | "INDE" | "CDCL" | "CLAF" | "DESI" => {
+            "COMP" | "INDE" => {
+                ln.pos += 1;
+                let (lc, v) = ln.numbers("COMPONENT Lcomp", 1)?;
+                if v[0].fract() != 0.0 {
+                    return Err(Error::input(
+                        &path,
+                        Some(lc),
+                        "Lcomp",
+                        format!("must be an integer, got {}", v[0]),
+                    ));
+                }
+                component = Some(v[0] as i64);
+            }
+            "CDCL" | "CLAF" | "DESI" => {
                 ln.pos += 2;
             }
             "NOWA" | "NOAL" | "NOLO" => ln.pos += 1,
             "SECT" => {
                 ln.pos += 1;
                 let (ls, v) = ln.numbers("Xle Yle Zle Chord Ainc [Nspan Sspace]", 5)?;
-                let ns = if v.len() >= 7 {
+                // AVL: section Nspan/Sspace are used only when the SURFACE line gives none
+                // ("0 0" placeholders are common there); otherwise they are ignored.
+                let own_spacing = v.len() >= 7 && n_span.is_none();
+                let ns = if own_spacing {
                     Some(v[5].max(0.0) as usize)
                 } else {
                     None
@@ -260,7 +277,7 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
                     camber: Camber::Flat { thickness: 0.0 },
                     controls: Vec::new(),
                     n_span: ns,
-                    s_space: if v.len() >= 7 { Some(v[6]) } else { None },
+                    s_space: if own_spacing { Some(v[6]) } else { None },
                     line: Some(ls),
                 });
             }
@@ -370,6 +387,7 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
         role: SurfaceRole::Other,
         sections,
         mirror_y,
+        component,
         n_chord: p[0] as usize,
         c_space: p[1],
         n_span,

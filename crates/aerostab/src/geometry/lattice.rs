@@ -1,19 +1,27 @@
 //! Vortex-lattice method of the lifting surfaces (horseshoe vortices; Katz & Plotkin, "Low-Speed
-//! Aerodynamics", §12.3; panelling, normals, camber and control treatment after AVL, Drela &
-//! Youngren).
+//! Aerodynamics", §12.3), by default laid out and evaluated as AVL does (Drela & Youngren; AVL
+//! `amake.f`, `sgutil.f`, `aic.f`, `aero.f`), so that its derivatives compare one to one with
+//! AVL's: on AVL's sample aircraft `vanilla.avl` every stability derivative AVL prints is
+//! reproduced to 0.2 % (test `geometry_avl_reference`). [`LatticeOptions::QUARTER_CHORD`] gives
+//! the textbook scheme instead (the one AeroSandbox implements).
 //!
-//! Each panel carries a horseshoe: bound leg on the panel's quarter-chord line, trailing legs
-//! parallel to the geometry x axis to infinity; flow tangency is imposed at the three-quarter-
-//! chord control point. Incidence, camber (mean-line slope) and control deflections rotate the
-//! panel normals only, as in AVL; the geometry stays planar. Compressibility: Prandtl–Glauert
-//! by the Göthert stretching x' = x/β, β = √(1 − M²): influence velocities are evaluated on the
-//! stretched lattice, their x component divided by β; the circulation and the Kutta–Joukowski
-//! forces are those of the physical flow (the potential jump is invariant under the stretching).
+//! Each panel carries a horseshoe: bound leg on the panel's vortex line, trailing legs parallel
+//! to the geometry x axis to infinity; flow tangency is imposed at the control point. AVL
+//! layout ([`Placement::Avl`]): chordwise vortex and control points from AVL's CSPACER (¼ and ¾
+//! of each panel for uniform spacing; one interleaved cosine distribution for cosine spacing),
+//! spanwise control points at AVL's strip stations. Incidence, camber (mean-line slope) and
+//! control deflections rotate the panel normals only, as in AVL; the geometry stays planar.
+//! Between different surfaces the filaments have AVL's finite core ([`VortexCore`]).
+//! Compressibility: Prandtl–Glauert by the Göthert stretching x' = x/β, β = √(1 − M²):
+//! influence velocities are evaluated on the stretched lattice, their x component divided by β;
+//! the circulation and the Kutta–Joukowski forces are those of the physical flow (the potential
+//! jump is invariant under the stretching).
 //!
-//! Forces: F = ρ Γ (V × l) on each bound leg with the local velocity (free stream, rotation and
-//! induced velocity of all other vortices), summed about the moment reference point. The
-//! linear system is factorised once (nalgebra LU) per geometry and Mach; every state and
-//! control is a new right-hand side.
+//! Forces: F = ρ Γ (V × l) on each bound leg with the local velocity at its force point (free
+//! stream, rotation and induced velocity of all other vortices), plus, in the AVL layout, on the
+//! parts of the trailing legs lying on the surface (free stream and rotation), summed about the
+//! moment reference point. The linear system is factorised once (nalgebra LU) per geometry and
+//! Mach; every state and control is a new right-hand side.
 //!
 //! Axes: geometry x aft, y right, z up (AVL). Results are returned in stability axes with the
 //! usual flight-dynamics signs (AVL's): CL, CD, CY, Cl, Cm, Cn.
@@ -61,9 +69,78 @@ fn lerp(a: V3, b: V3, t: f64) -> V3 {
     add(a, scale(sub(b, a), t))
 }
 
+/// Finite vortex core of the influence of one surface on another, as AVL applies it (AVL
+/// `aic.f`, VORVELC): the tangential velocity at distance h from a filament is scaled by
+/// h²/(h² + r_c²) (Scully / Burnham–Hallock), with r_c = max(`per_chord`·c, `per_width`·w)
+/// from the chord c and yz-width w of the inducing horseshoe's strip. Within one surface (and
+/// its mirror image) the filaments stay singular, as in AVL.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VortexCore {
+    /// Core radius per strip chord.
+    pub per_chord: f64,
+    /// Core radius per strip width.
+    pub per_width: f64,
+}
+
+impl VortexCore {
+    /// AVL 3.36's defaults (VRCORE = 0.25: r_c = max(0.25 c, 0.5 w)).
+    pub const AVL_3_36: VortexCore = VortexCore {
+        per_chord: 0.25,
+        per_width: 0.5,
+    };
+}
+
+/// Where the bound vortices and control points of the panels go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Placement {
+    /// Bound vortex at ¼ and control point at ¾ of every panel, control point at the strip's
+    /// mid-span, controls deflect panels whose control point lies aft of the hinge (Katz &
+    /// Plotkin §12.3; AeroSandbox does the same).
+    QuarterChord,
+    /// AVL's layout (`amake.f` MAKESURF, `sgutil.f` CSPACER): chordwise vortex and control
+    /// points on one cosine distribution (for cosine spacing), spanwise control points at
+    /// AVL's strip control stations, the strip's chord and incidence taken there, and a
+    /// panel straddling a hinge deflected in proportion to its part aft of the hinge, and the
+    /// force on the trailing legs' parts lying on the surface. The default.
+    #[default]
+    Avl,
+}
+
+/// Options of [`Lattice::with_options`] (default: [`LatticeOptions::AVL`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LatticeOptions {
+    /// Finite core for surface-on-surface influences; `None`: singular filaments everywhere.
+    pub core: Option<VortexCore>,
+    /// Panel layout.
+    pub placement: Placement,
+}
+
+impl LatticeOptions {
+    /// AVL's lattice (the default): its panel layout, trailing-leg forces and the vortex core
+    /// of AVL 3.36. On AVL's own sample aircraft (`vanilla.avl`) it reproduces AVL's printed
+    /// stability derivatives to 0.2 % (test `geometry_avl_reference`).
+    pub const AVL: LatticeOptions = LatticeOptions {
+        core: Some(VortexCore::AVL_3_36),
+        placement: Placement::Avl,
+    };
+    /// The textbook lattice (Katz & Plotkin §12.3): ¼–¾ panels, mid-span control points,
+    /// singular filaments, bound-leg forces only — the scheme AeroSandbox implements.
+    pub const QUARTER_CHORD: LatticeOptions = LatticeOptions {
+        core: None,
+        placement: Placement::QuarterChord,
+    };
+}
+
+impl Default for LatticeOptions {
+    fn default() -> Self {
+        LatticeOptions::AVL
+    }
+}
+
 /// Velocity induced at `p` by a straight vortex segment `a`→`b` of unit strength
-/// (Biot–Savart; Katz & Plotkin eq. 10.115), zero inside a small core.
-fn segment(p: V3, a: V3, b: V3) -> V3 {
+/// (Biot–Savart; Katz & Plotkin eq. 10.115), zero inside a small core; `rc2` is the square of
+/// a finite core radius (Scully model: |r1×r2|² → |r1×r2|² + r_c²|r0|²), 0 for none.
+fn segment(p: V3, a: V3, b: V3, rc2: f64) -> V3 {
     let r1 = sub(p, a);
     let r2 = sub(p, b);
     let r0 = sub(b, a);
@@ -73,13 +150,14 @@ fn segment(p: V3, a: V3, b: V3) -> V3 {
     if c2 < 1e-20 * dot(r0, r0).max(1e-30) || n1 < 1e-12 || n2 < 1e-12 {
         return [0.0; 3];
     }
-    let k =
-        dot(r0, sub(scale(r1, 1.0 / n1), scale(r2, 1.0 / n2))) / (4.0 * std::f64::consts::PI * c2);
+    let k = dot(r0, sub(scale(r1, 1.0 / n1), scale(r2, 1.0 / n2)))
+        / (4.0 * std::f64::consts::PI * (c2 + rc2 * dot(r0, r0)));
     scale(c, k)
 }
 
-/// Velocity induced at `p` by a semi-infinite vortex from `a` to infinity along +x, unit strength.
-fn trailing(p: V3, a: V3) -> V3 {
+/// Velocity induced at `p` by a semi-infinite vortex from `a` to infinity along +x, unit
+/// strength; `rc2` as in [`segment`].
+fn trailing(p: V3, a: V3, rc2: f64) -> V3 {
     let r = sub(p, a);
     let d = [1.0, 0.0, 0.0];
     let c = cross(d, r);
@@ -88,14 +166,17 @@ fn trailing(p: V3, a: V3) -> V3 {
     if c2 < 1e-20 || nr < 1e-12 {
         return [0.0; 3];
     }
-    scale(c, (1.0 + r[0] / nr) / (4.0 * std::f64::consts::PI * c2))
+    scale(
+        c,
+        (1.0 + r[0] / nr) / (4.0 * std::f64::consts::PI * (c2 + rc2)),
+    )
 }
 
-/// Horseshoe ∞ → a → b → ∞ of unit strength: velocity at `p`.
-fn horseshoe(p: V3, a: V3, b: V3) -> V3 {
-    let v = segment(p, a, b);
-    let v = add(v, trailing(p, b));
-    sub(v, trailing(p, a))
+/// Horseshoe ∞ → a → b → ∞ of unit strength: velocity at `p` (`rc2` as in [`segment`]).
+fn horseshoe(p: V3, a: V3, b: V3, rc2: f64) -> V3 {
+    let v = segment(p, a, b, rc2);
+    let v = add(v, trailing(p, b, rc2));
+    sub(v, trailing(p, a, rc2))
 }
 
 /// One vortex-lattice panel (geometry axes, metres).
@@ -113,6 +194,13 @@ pub struct Panel {
     pub dn: Vec<(usize, V3)>,
     /// Index of the strip the panel belongs to.
     pub strip: usize,
+    /// Point of the bound leg where its force is evaluated: the mid-point, or AVL's strip
+    /// control station.
+    pub force_point: V3,
+    /// x of the trailing edge at the two ends of the bound leg (`a`, `b`): the trailing legs
+    /// from the bound leg to there lie on the surface and carry a force in the free stream and
+    /// rotation (AVL's trailing-leg forces); `None` when those forces are left out.
+    pub legs_to_te: Option<(f64, f64)>,
 }
 
 /// One spanwise strip (a chordwise row of panels) — used by strip-theory corrections.
@@ -134,8 +222,17 @@ pub struct Strip {
     pub controls: Vec<(usize, f64, f64, V3)>,
 }
 
-/// Builds the panels and strips of a geometry (AVL's spacing rules; see [`spacing`]).
+/// Builds the panels and strips of a geometry (AVL's spacing rules; see [`spacing`]) with the
+/// default [`Placement`].
 pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)> {
+    panelize_with(geom, Placement::default())
+}
+
+/// [`panelize`] with a given placement of vortices and control points.
+pub fn panelize_with(
+    geom: &Geometry,
+    placement: Placement,
+) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)> {
     let controls = geom.control_names();
     let mut panels = Vec::new();
     let mut strips = Vec::new();
@@ -149,6 +246,8 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
             .collect();
         let total: f64 = seglen.iter().sum();
         let mut stations: Vec<Vec<f64>> = Vec::with_capacity(nseg);
+        // Spanwise control fraction of each strip (segment-local), for Placement::Avl.
+        let mut controls_at: Vec<Vec<f64>> = Vec::with_capacity(nseg);
         if let Some(n) = s.n_span {
             if n == 0 || n > 2000 {
                 return Err(Error::input(
@@ -171,7 +270,23 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                     }
                 }
                 st.push(1.0);
+                // AVL's control station of the global strip containing each local strip;
+                // the mid-point where the local strip is not one global strip.
+                let gc = spacing::span_control_points(n, s.s_space);
+                let ctl = st
+                    .windows(2)
+                    .map(|w| {
+                        let (fa, fb) = (t0 + w[0] * (t1 - t0), t0 + w[1] * (t1 - t0));
+                        let inside: Vec<f64> =
+                            gc.iter().copied().filter(|&c| c > fa && c < fb).collect();
+                        match inside.as_slice() {
+                            [c] => (c - t0) / (t1 - t0),
+                            _ => 0.5 * (w[0] + w[1]),
+                        }
+                    })
+                    .collect();
                 stations.push(st);
+                controls_at.push(ctl);
                 start += l;
                 let _ = k;
             }
@@ -197,10 +312,26 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                         "spanwise panel count must be 1…500",
                     ));
                 }
-                stations.push(spacing::nodes(n, sec.s_space.unwrap_or(s.s_space)));
+                let sp = sec.s_space.unwrap_or(s.s_space);
+                stations.push(spacing::nodes(n, sp));
+                controls_at.push(spacing::span_control_points(n, sp));
             }
         }
-        let cnodes = spacing::nodes(s.n_chord, s.c_space);
+        // Chordwise (panel start, bound vortex, control point) fractions; panels end at the
+        // next start (the last at 1).
+        let chordwise: Vec<(f64, f64, f64)> = match placement {
+            Placement::QuarterChord => spacing::nodes(s.n_chord, s.c_space)
+                .windows(2)
+                .map(|w| {
+                    (
+                        w[0],
+                        w[0] + 0.25 * (w[1] - w[0]),
+                        w[0] + 0.75 * (w[1] - w[0]),
+                    )
+                })
+                .collect(),
+            Placement::Avl => spacing::chordwise_avl(s.n_chord, s.c_space),
+        };
         for (k, st) in stations.iter().enumerate() {
             let (s0, s1) = (&s.sections[k], &s.sections[k + 1]);
             // Controls acting on this segment (listed on both sections).
@@ -226,9 +357,13 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                     ));
                 }
             }
-            for w in st.windows(2) {
+            for (iw, w) in st.windows(2).enumerate() {
                 let (ta, tb) = (w[0], w[1]);
-                let tm = 0.5 * (ta + tb);
+                // the strip's control station: its mid-point, or AVL's
+                let tm = match placement {
+                    Placement::QuarterChord => 0.5 * (ta + tb),
+                    Placement::Avl => controls_at[k][iw],
+                };
                 let le_a = lerp(s0.le, s1.le, ta);
                 let le_b = lerp(s0.le, s1.le, tb);
                 let le_m = lerp(s0.le, s1.le, tm);
@@ -264,10 +399,8 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                 let base_strip = strips.len();
                 // Physical strip on this side.
                 let mut side_panels = Vec::new();
-                for cw in cnodes.windows(2) {
-                    let (f0, f1) = (cw[0], cw[1]);
-                    let fv = f0 + 0.25 * (f1 - f0);
-                    let fc = f0 + 0.75 * (f1 - f0);
+                for (ic, &(f0, fv, fc)) in chordwise.iter().enumerate() {
+                    let f1 = chordwise.get(ic + 1).map_or(1.0, |c| c.0);
                     let a = add(le_a, [fv * ca, 0.0, 0.0]);
                     let b = add(le_b, [fv * cb, 0.0, 0.0]);
                     let cp = add(le_m, [fc * cm, 0.0, 0.0]);
@@ -276,10 +409,22 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                     let normal = add(scale([1.0, 0.0, 0.0], -phi.sin()), scale(n0, phi.cos()));
                     let mut dn = Vec::new();
                     for &(ci, gain, _, xh, _, hv, _) in &stripctl {
-                        if fc > xh {
-                            dn.push((ci, scale(cross(hv, normal), gain)));
+                        let share = match placement {
+                            Placement::QuarterChord => f64::from(u8::from(fc > xh)),
+                            // AVL: the part of the panel aft of the hinge
+                            Placement::Avl => 1.0 - ((xh - f0) / (f1 - f0)).clamp(0.0, 1.0),
+                        };
+                        if share > 0.0 {
+                            dn.push((ci, scale(cross(hv, normal), gain * share)));
                         }
                     }
+                    let (force_point, legs_to_te) = match placement {
+                        Placement::QuarterChord => (scale(add(a, b), 0.5), None),
+                        Placement::Avl => (
+                            lerp(a, b, ((tm - ta) / (tb - ta)).clamp(0.0, 1.0)),
+                            Some((le_a[0] + ca, le_b[0] + cb)),
+                        ),
+                    };
                     side_panels.push(Panel {
                         a,
                         b,
@@ -287,6 +432,8 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                         normal,
                         dn,
                         strip: base_strip,
+                        force_point,
+                        legs_to_te,
                     });
                 }
                 let ctl_strip: Vec<(usize, f64, f64, V3)> = stripctl
@@ -329,6 +476,8 @@ pub fn panelize(geom: &Geometry) -> Result<(Vec<Panel>, Vec<Strip>, Vec<String>)
                         panels.push(Panel {
                             a: rp(p.b),
                             b: rp(p.a),
+                            force_point: rp(p.force_point),
+                            legs_to_te: p.legs_to_te.map(|(xa, xb)| (xb, xa)),
                             cp: rp(p.cp),
                             normal: rv(p.normal),
                             dn: p
@@ -456,18 +605,43 @@ pub struct Lattice {
 }
 
 impl Lattice {
-    /// Builds and factorises the lattice of `geom` at Mach `mach` (0 ≤ M < 0.95).
+    /// Builds and factorises the lattice of `geom` at Mach `mach` (0 ≤ M < 0.95) with the
+    /// default options ([`LatticeOptions::AVL`]).
     pub fn new(geom: &Geometry, mach: f64) -> Result<Lattice> {
+        Lattice::with_options(geom, mach, &LatticeOptions::default())
+    }
+
+    /// [`Lattice::new`] with options (e.g. AVL's finite vortex core between surfaces).
+    pub fn with_options(geom: &Geometry, mach: f64, opts: &LatticeOptions) -> Result<Lattice> {
         if !(mach.is_finite() && (0.0..0.95).contains(&mach)) {
             return Err(Error::invalid(
                 "mach",
                 format!("{mach}: the Prandtl–Glauert lattice needs 0 ≤ M < 0.95"),
             ));
         }
-        let (panels, strips, controls) = panelize(geom)?;
+        let (panels, strips, controls) = panelize_with(geom, opts.placement)?;
         let n = panels.len();
         let beta = (1.0 - mach * mach).sqrt();
         let st = |p: V3| [p[0] / beta, p[1], p[2]];
+        // Component of a surface (AVL's Lcomp; each surface its own unless grouped).
+        let comp = |si: usize| -> (bool, i64) {
+            match geom.surfaces[si].component {
+                Some(c) => (true, c),
+                None => (false, si as i64),
+            }
+        };
+        // Squared core radius of horseshoe j seen from a point on surface `at`.
+        let core2 = |j: usize, at: usize| -> f64 {
+            let strip = &strips[panels[j].strip];
+            match opts.core {
+                Some(c) if comp(strip.surface) != comp(at) => {
+                    let w = strip.width;
+                    let r = (c.per_chord * strip.chord).max(c.per_width * w);
+                    r * r
+                }
+                _ => 0.0,
+            }
+        };
         // Influence columns in parallel (rayon): column j = horseshoe j at every point.
         let cols: Vec<[Vec<f64>; 7]> = panels
             .par_iter()
@@ -479,14 +653,15 @@ impl Lattice {
                     v.reserve_exact(n);
                 }
                 for (i, pi) in panels.iter().enumerate() {
-                    let v = horseshoe(st(pi.cp), a, b);
+                    let rc2 = core2(j, strips[pi.strip].surface);
+                    let v = horseshoe(st(pi.cp), a, b, rc2);
                     let v = [v[0] / beta, v[1], v[2]];
-                    let m = st(scale(add(pi.a, pi.b), 0.5));
+                    let m = st(pi.force_point);
                     let w = if i == j {
                         // own bound leg induces nothing on itself; trailing legs do
-                        sub(trailing(m, b), trailing(m, a))
+                        sub(trailing(m, b, rc2), trailing(m, a, rc2))
                     } else {
-                        horseshoe(m, a, b)
+                        horseshoe(m, a, b, rc2)
                     };
                     let w = [w[0] / beta, w[1], w[2]];
                     for k in 0..3 {
@@ -588,6 +763,30 @@ impl Lattice {
             .unwrap_or_else(|| DVector::zeros(self.len()))
     }
 
+    /// Force and moment (about the reference point) of panel `p` with circulation `gamma`:
+    /// Γ (V × l) on the bound leg with the local velocity `v` there, plus, when the panel has
+    /// [`Panel::legs_to_te`], Γ (V × l) on the parts of its trailing legs lying on the
+    /// surface, in the free stream and rotation only (AVL `aero.f`, SFFORC). Units: per unit
+    /// density (the caller normalises).
+    fn panel_load(&self, p: &Panel, v: V3, vinf: V3, om: V3, gamma: f64) -> (V3, V3) {
+        let fb = scale(cross(v, sub(p.b, p.a)), gamma);
+        let mut f = fb;
+        let mut m = cross(sub(p.force_point, self.reference.xref), fb);
+        if let Some((xte_a, xte_b)) = p.legs_to_te {
+            // leg a runs from the trailing edge to a (upstream), leg b from b to the edge
+            for (start, end) in [
+                ([xte_a, p.a[1], p.a[2]], p.a),
+                (p.b, [xte_b, p.b[1], p.b[2]]),
+            ] {
+                let mid = scale(add(start, end), 0.5);
+                let fl = scale(cross(self.onset(vinf, om, mid), sub(end, start)), gamma);
+                f = add(f, fl);
+                m = add(m, cross(sub(mid, self.reference.xref), fl));
+            }
+        }
+        (f, m)
+    }
+
     /// Force and moment coefficients of circulation `gamma` at state `s` (stability axes).
     pub fn coefficients(&self, s: &State, gamma: &DVector<f64>) -> Coefficients {
         let (vinf, om) = self.kinematics(s);
@@ -595,11 +794,13 @@ impl Lattice {
         let mut f = [0.0; 3];
         let mut m = [0.0; 3];
         for (i, p) in self.panels.iter().enumerate() {
-            let mid = scale(add(p.a, p.b), 0.5);
-            let v = add(self.onset(vinf, om, mid), [ind[0][i], ind[1][i], ind[2][i]]);
-            let fi = scale(cross(v, sub(p.b, p.a)), gamma[i]);
+            let v = add(
+                self.onset(vinf, om, p.force_point),
+                [ind[0][i], ind[1][i], ind[2][i]],
+            );
+            let (fi, mi) = self.panel_load(p, v, vinf, om, gamma[i]);
             f = add(f, fi);
-            m = add(m, cross(sub(mid, self.reference.xref), fi));
+            m = add(m, mi);
         }
         stability_coefficients(f, m, s.alpha, &self.reference, 0.5)
     }
@@ -636,14 +837,13 @@ impl Lattice {
                 let mut f = [0.0; 3];
                 let mut m = [0.0; 3];
                 for (i, p) in self.panels.iter().enumerate() {
-                    let mid = scale(add(p.a, p.b), 0.5);
                     let v = add(
-                        self.onset(vinf, om, mid),
+                        self.onset(vinf, om, p.force_point),
                         [ind[0][(i, j)], ind[1][(i, j)], ind[2][(i, j)]],
                     );
-                    let fi = scale(cross(v, sub(p.b, p.a)), g[(i, j)]);
+                    let (fi, mi) = self.panel_load(p, v, vinf, om, g[(i, j)]);
                     f = add(f, fi);
-                    m = add(m, cross(sub(mid, self.reference.xref), fi));
+                    m = add(m, mi);
                 }
                 stability_coefficients(f, m, s.alpha, &self.reference, 0.5)
             })

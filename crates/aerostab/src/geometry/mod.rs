@@ -122,6 +122,10 @@ pub struct Surface {
     pub n_span: Option<usize>,
     /// Spanwise spacing parameter for `n_span`.
     pub s_space: f64,
+    /// Component (AVL's COMPONENT / INDEX): surfaces of one component (e.g. the fin and the
+    /// tailplane of a T-tail, a wing and its winglet) see each other's filaments without the
+    /// finite vortex core that applies between components. `None`: a component of its own.
+    pub component: Option<i64>,
     /// 1-based line of the surface in the source file.
     pub line: Option<usize>,
 }

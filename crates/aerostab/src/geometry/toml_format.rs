@@ -61,6 +61,7 @@ struct SurfaceToml {
     role: Option<String>,
     #[serde(default)]
     mirror: bool,
+    component: Option<i64>,
     n_chord: Option<usize>,
     c_space: Option<f64>,
     n_span: Option<usize>,
@@ -254,6 +255,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Geometry> {
             role,
             sections,
             mirror_y: s.mirror.then_some(0.0),
+            component: s.component,
             n_chord: s.n_chord.unwrap_or(8),
             c_space: s.c_space.unwrap_or(1.0),
             n_span: if s.section.iter().all(|q| q.get_ref().n_span.is_some()) && s.n_span.is_none()
