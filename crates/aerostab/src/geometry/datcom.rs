@@ -170,7 +170,9 @@ impl Datcom {
             .iter()
             .map(|f| (body_of(&f.stations), f.stations.clone()))
             .collect();
-        let (_, strips, controls) = lattice::panelize(geom)?;
+        // Strip-theory integrals want each strip's chord at its mid-span (mid-point rule).
+        let (_, strips, controls) =
+            lattice::panelize_with(geom, lattice::Placement::QuarterChord)?;
         Ok(Datcom {
             geom: geom.clone(),
             wing,
