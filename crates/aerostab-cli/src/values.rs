@@ -61,7 +61,7 @@ fn quantity(text: &str, units: &[(&str, f64)]) -> Result<Quantity, String> {
         .trim()
         .parse()
         .map_err(|_| format!("`{}` is not a number", num.trim()))?;
-    if !value.is_finite() {
+    if !value.is_finite() || !(value * to_si.unwrap_or(1.0)).is_finite() {
         return Err(format!("`{t}` is not finite"));
     }
     Ok(Quantity { value, to_si })
@@ -122,6 +122,7 @@ mod tests {
         assert!(length("high").is_err());
         assert!(length("NaN").is_err());
         assert!(length("inf").is_err());
+        assert!(force("1e308kN").is_err(), "overflows in SI");
         assert!((force("20500lbf").unwrap().si(1.0) - 91_188.54).abs() < 0.01);
         assert_eq!(force("91kN").unwrap().si(N_PER_LBF), 91_000.0);
         assert!(force("3kg").unwrap_err().contains("unknown unit `kg`"));

@@ -364,8 +364,9 @@ pub struct CoupledEigenvalue {
 /// its +Im member). In strongly coupled flight (steady sideslip with bank, high α) the slow
 /// longitudinal modes carry bank and roll in their eigenvectors and this leaves more than four
 /// roots in the lateral set of an 8-root model. Then the lateral set keeps the roots the
-/// lateral modes need — the pair with the largest sideslip share (Dutch roll) and the fastest
-/// and slowest real roots (roll, spiral) — and the rest go to the longitudinal set, whose rules
+/// lateral modes need — the pair with the largest sideslip share (Dutch roll) and the two real
+/// roots with the smallest longitudinal share (roll and spiral, told apart by speed as usual)
+/// — and the rest go to the longitudinal set, whose rules
 /// name them (short period, phugoid, or their split real roots). On the F-16 at α 0°, β 5°
 /// (φ 35°) this continues the β = 0 modes: the split short period (0.545, −3.42 at β = 0)
 /// becomes (0.815, −2.64), the phugoid (−0.012 ± 0.074i) becomes −0.021 ± 0.059i.
@@ -404,13 +405,18 @@ pub fn split_coupled(eigs: &[CoupledEigenvalue]) -> (Vec<C64>, Vec<C64>) {
             .copied()
             .filter(|&i| is_real(eigs[i].value))
             .collect();
-        reals.sort_by(|&a, &b| eigs[b].value.re.abs().total_cmp(&eigs[a].value.re.abs()));
+        // the two most lateral real roots (smallest longitudinal share) are roll and spiral
+        reals.sort_by(|&a, &b| {
+            eigs[a]
+                .longitudinal_share
+                .total_cmp(&eigs[b].longitudinal_share)
+        });
         if let (Some(dr), true) = (dutch_roll, reals.len() >= 2) {
             let dr_value = eigs[dr].value;
             let keep = |i: usize| {
                 let l = eigs[i].value;
                 i == reals[0]
-                    || i == reals[reals.len() - 1]
+                    || i == reals[1]
                     || (l - dr_value).norm() <= 1e-9 * (1.0 + l.norm())
                     || (l - dr_value.conj()).norm() <= 1e-9 * (1.0 + l.norm())
             };
@@ -549,6 +555,45 @@ fn max_re(m: &Mode) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A banked steady-sideslip case where every root falls in the lateral set by share
+    /// (pattern of the F-16 at α 0°, β 5°), with the displaced short-period root (−2.64) faster
+    /// than the roll (−1.5): the lateral set must keep the two most lateral real roots as roll
+    /// and spiral (review finding: "fastest and slowest" named the short-period root roll).
+    #[test]
+    fn coupled_split_keeps_the_most_lateral_real_roots() {
+        let e = |re: f64, im: f64, lon: f64, side: f64| CoupledEigenvalue {
+            value: C64::new(re, im),
+            longitudinal_share: lon,
+            sideslip_share: side,
+        };
+        let eigs = [
+            e(0.8153, 0.0, 0.093, 0.0),
+            e(-0.0206, 0.0593, 0.222, 0.001),
+            e(-0.0206, -0.0593, 0.222, 0.001),
+            e(-0.0615, 0.0, 0.010, 0.001),
+            e(-0.4684, 4.5719, 0.037, 0.343),
+            e(-0.4684, -4.5719, 0.037, 0.343),
+            e(-2.6432, 0.0, 0.046, 0.001),
+            e(-1.5, 0.0, 0.005, 0.003),
+        ];
+        let (lon, lat) = identify_coupled(&eigs);
+        let find = |set: &[Mode], name: &str| -> Vec<[f64; 2]> {
+            set.iter()
+                .filter(|m| m.name == name)
+                .flat_map(|m| m.eigenvalues.clone())
+                .collect()
+        };
+        assert_eq!(find(&lat, "roll"), vec![[-1.5, 0.0]]);
+        assert_eq!(find(&lat, "spiral"), vec![[-0.0615, 0.0]]);
+        assert_eq!(find(&lat, "dutch_roll").len(), 2);
+        let sp = find(&lon, "short_period");
+        assert!(
+            sp.contains(&[0.8153, 0.0]) && sp.contains(&[-2.6432, 0.0]),
+            "{sp:?}"
+        );
+        assert_eq!(find(&lon, "phugoid").len(), 2);
+    }
 
     #[test]
     fn metrics_of_known_pairs() {

@@ -145,7 +145,8 @@ fn zero_spanwise_panels_are_rejected() {
         "le = [0, 0, 0]\nchord = 1.0\nn_span = 0",
     ));
     assert!(e.contains("bad.toml:9") && e.contains("spanwise"), "{e}");
-    // AVL: Nspan 0 on the SURFACE line
+    // AVL: Nspan 0 on the SURFACE line means "use each section's count" (AVL's rule); with
+    // no count on the sections either, building the lattice names the file, line and key.
     let text = std::fs::read_to_string(data("wing_tail.avl")).unwrap();
     let bad = text.replacen(
         " 8       1.0     16     1.0",
@@ -155,6 +156,7 @@ fn zero_spanwise_panels_are_rejected() {
     assert_ne!(bad, text);
     let e = aerostab::geometry::avl::parse(&bad, Path::new("w.avl"))
         .and_then(|g| g.validate().map(|_| g))
+        .and_then(|g| Lattice::new(&g, 0.0).map(|_| ()))
         .unwrap_err()
         .to_string();
     assert!(e.contains("w.avl") && e.contains("Nspan"), "{e}");

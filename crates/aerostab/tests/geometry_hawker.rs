@@ -83,8 +83,8 @@ fn hawker_derivatives_at_paper_case() {
         for (k, lo, hi) in TYPICAL_BUSINESS_JET {
             // Known deficit of the lattice build-up in Cnβ: the lattice fin has no fuselage end
             // plate (no body panels), so its side force is that of a fin with a free root edge
-            // (lattice Cnβ 0.168 with the T-tail), while the DATCOM body increment (Munk /
-            // Multhopp, −0.125) is added in full: Cnβ = 0.043. The DATCOM build-up, whose fin
+            // (lattice Cnβ ≈ 0.17 with the T-tail), while the DATCOM body increment (Munk /
+            // Multhopp, −0.125) is added in full: Cnβ = 0.050. The DATCOM build-up, whose fin
             // slope includes the end plates (effective aspect ratio 1.55 A), gives 0.086.
             // Stated, not hidden: the lower bound for the lattice is 0.02 (positive, directionally
             // stable), the typical range applies to the DATCOM method.

@@ -220,3 +220,29 @@ fn prandtl_glauert_matches_helmbold_mach_dependence() {
     println!("PG ratio {r:.4}, Helmbold {:.4}", f(0.6) / f(0.0));
     assert!((r / (f(0.6) / f(0.0)) - 1.0).abs() < 0.01);
 }
+
+#[test]
+fn an_extra_section_on_a_straight_wing_changes_nothing() {
+    // A rectangular wing (A = 6, 8 × 16 cosine strips on the surface) described with a third,
+    // geometrically irrelevant section at 40 % of the half span: AVL moves the nearest strip
+    // edge onto the section and maps the strips on each side onto it, so the lattice barely
+    // changes. Tolerance 0.5 % on CLα and Clp (review finding: an earlier layout put a control
+    // point 2.5 % of a strip from a vortex there and moved Clp by −8.7 %).
+    let plain = rectangular(6.0, 8, 16);
+    let mut split = plain.clone();
+    let mut mid = split.surfaces[0].sections[0].clone();
+    mid.le = [0.0, 1.2, 0.0];
+    mid.line = None;
+    split.surfaces[0].sections.insert(1, mid);
+    let (a, b) = (derivs(&plain, 0.0), derivs(&split, 0.0));
+    for k in ["CLa", "Clp", "Cmq"] {
+        let rel = b[k] / a[k] - 1.0;
+        println!(
+            "{k}: two sections {:.5}, three {:.5} ({:+.3} %)",
+            a[k],
+            b[k],
+            rel * 100.0
+        );
+        assert!(rel.abs() < 0.005, "{k}: {} vs {}", b[k], a[k]);
+    }
+}

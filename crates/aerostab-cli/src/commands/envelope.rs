@@ -154,9 +154,12 @@ pub fn run(args: &Args) -> CmdResult {
     };
     let controls = parse_controls(&args.controls)?;
     let altitude = args.altitude.si(1.0);
+    if !altitude.is_finite() {
+        return Err(format!("--altitude: {altitude} m is not a finite altitude").into());
+    }
     let weight = args.weight.map(|w| w.si(1.0));
-    if weight.is_some_and(|w| w <= 0.0) {
-        return Err("--weight: the weight must be positive".into());
+    if let Some(w) = weight.filter(|w| !(w.is_finite() && *w > 0.0)) {
+        return Err(format!("--weight: weight must be positive and finite, got {w} N").into());
     }
     if let Some(sm) = args.sas_static_margin {
         if !(sm.is_finite() && (-1.0..=1.0).contains(&sm)) {

@@ -240,13 +240,17 @@ impl TrimArgs {
             }
         }
         if let Some(w) = self.weight {
-            let w = w.value;
-            if w <= 0.0 {
+            let si = w.si(u.force_to_si());
+            if !(si.is_finite() && si > 0.0) {
                 return Err(format!(
-                    "--weight {w}: weight must be positive ({})",
-                    u.force_name()
+                    "--weight: weight must be positive and finite, got {} N",
+                    si
                 ));
             }
+        }
+        let h = self.altitude.si(u.length_to_si());
+        if !h.is_finite() {
+            return Err(format!("--altitude: {h} m is not a finite altitude"));
         }
         finite("--turn-rate", self.turn_rate)?;
         finite("--pull-up-rate", self.pull_up_rate)?;

@@ -202,7 +202,8 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
             format!("must be a positive integer, got {}", p[0]),
         ));
     }
-    let n_span = if p.len() >= 4 {
+    // Nspan 0 on the SURFACE line: use each section's count (AVL's rule).
+    let n_span = if p.len() >= 4 && p[2] != 0.0 {
         if p[2] < 1.0 || p[2].fract() != 0.0 {
             return Err(Error::input(
                 &path,
@@ -391,7 +392,11 @@ fn read_surface(ln: &mut Lines, line: usize, dir: &Path, ysym: bool) -> Result<S
         n_chord: p[0] as usize,
         c_space: p[1],
         n_span,
-        s_space: if p.len() >= 4 { p[3] } else { 1.0 },
+        s_space: if p.len() >= 4 && p[2] != 0.0 {
+            p[3]
+        } else {
+            1.0
+        },
         line: Some(line),
     })
 }

@@ -171,8 +171,7 @@ impl Datcom {
             .map(|f| (body_of(&f.stations), f.stations.clone()))
             .collect();
         // Strip-theory integrals want each strip's chord at its mid-span (mid-point rule).
-        let (_, strips, controls) =
-            lattice::panelize_with(geom, lattice::Placement::QuarterChord)?;
+        let (_, strips, controls) = lattice::panelize_with(geom, lattice::Placement::QuarterChord)?;
         Ok(Datcom {
             geom: geom.clone(),
             wing,

@@ -29,7 +29,7 @@
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 
-use super::{planform, spacing, Camber, Geometry, Table};
+use super::{planform, spacing, Geometry, Table};
 use crate::error::{Error, Result};
 
 /// A 3-vector (geometry axes).
@@ -258,37 +258,65 @@ pub fn panelize_with(
                 ));
             }
             let g = spacing::nodes(n, s.s_space);
-            let mut start = 0.0;
-            for (k, &l) in seglen.iter().enumerate() {
-                let (t0, t1) = (start / total, (start + l) / total);
-                let mut st = vec![0.0];
-                for w in g.windows(2).skip(1) {
-                    let f = w[0];
-                    let local = (w[1] - w[0]).max(1e-12);
-                    if f > t0 + 0.3 * local && f < t1 - 0.3 * local {
-                        st.push((f - t0) / (t1 - t0));
+            match placement {
+                Placement::QuarterChord => {
+                    let mut start = 0.0;
+                    for &l in &seglen {
+                        let (t0, t1) = (start / total, (start + l) / total);
+                        let mut st = vec![0.0];
+                        for w in g.windows(2).skip(1) {
+                            let f = w[0];
+                            let local = (w[1] - w[0]).max(1e-12);
+                            if f > t0 + 0.3 * local && f < t1 - 0.3 * local {
+                                st.push((f - t0) / (t1 - t0));
+                            }
+                        }
+                        st.push(1.0);
+                        controls_at.push(st.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect());
+                        stations.push(st);
+                        start += l;
                     }
                 }
-                st.push(1.0);
-                // AVL's control station of the global strip containing each local strip;
-                // the mid-point where the local strip is not one global strip.
-                let gc = spacing::span_control_points(n, s.s_space);
-                let ctl = st
-                    .windows(2)
-                    .map(|w| {
-                        let (fa, fb) = (t0 + w[0] * (t1 - t0), t0 + w[1] * (t1 - t0));
-                        let inside: Vec<f64> =
-                            gc.iter().copied().filter(|&c| c > fa && c < fb).collect();
-                        match inside.as_slice() {
-                            [c] => (c - t0) / (t1 - t0),
-                            _ => 0.5 * (w[0] + w[1]),
+                Placement::Avl => {
+                    // AVL (amake.f, MAKESURF): the node nearest each interior section is moved
+                    // onto it, and the nodes and control stations between two sections are
+                    // mapped linearly onto that segment, so every section keeps n strips in
+                    // total and no control point sits next to a section's vortex.
+                    let gc = spacing::span_control_points(n, s.s_space);
+                    let mut sec_pos = vec![0.0];
+                    let mut acc = 0.0;
+                    for &l in &seglen {
+                        acc += l;
+                        sec_pos.push(acc / total);
+                    }
+                    let mut node_of = vec![0usize];
+                    for &y in &sec_pos[1..nseg] {
+                        let i = (0..=n)
+                            .min_by(|&a, &b| (g[a] - y).abs().total_cmp(&(g[b] - y).abs()))
+                            .unwrap_or(0);
+                        node_of.push(i);
+                    }
+                    node_of.push(n);
+                    for k in 0..nseg {
+                        let (i0, i1) = (node_of[k], node_of[k + 1]);
+                        if i1 <= i0 {
+                            return Err(Error::input(
+                                &geom.source,
+                                s.sections[k + 1].line,
+                                "Nspan",
+                                format!(
+                                    "surface `{}`: {n} spanwise panels are too few to put a strip edge on section {} (AVL's rule: each section needs its own node); raise Nspan",
+                                    s.name,
+                                    k + 2
+                                ),
+                            ));
                         }
-                    })
-                    .collect();
-                stations.push(st);
-                controls_at.push(ctl);
-                start += l;
-                let _ = k;
+                        let (g0, g1) = (g[i0], g[i1]);
+                        let local = |f: f64| (f - g0) / (g1 - g0);
+                        stations.push((i0..=i1).map(|i| local(g[i])).collect());
+                        controls_at.push((i0..i1).map(|i| local(gc[i])).collect());
+                    }
+                }
             }
         } else {
             for (k, sec) in s.sections[..nseg].iter().enumerate() {
@@ -370,7 +398,22 @@ pub fn panelize_with(
                 let ca = s0.chord + (s1.chord - s0.chord) * ta;
                 let cb = s0.chord + (s1.chord - s0.chord) * tb;
                 let cm = s0.chord + (s1.chord - s0.chord) * tm;
-                let inc = s0.incidence + (s1.incidence - s0.incidence) * tm;
+                // AVL weights by chord: the incidence is the angle of the interpolated chord
+                // line, the camber slope and the hinge are interpolated as lengths.
+                let avl = placement == Placement::Avl;
+                let inc = if avl {
+                    let lerp1 = |a: f64, b: f64| a + (b - a) * tm;
+                    let chsin = lerp1(s0.chord * s0.incidence.sin(), s1.chord * s1.incidence.sin());
+                    let chcos = lerp1(s0.chord * s0.incidence.cos(), s1.chord * s1.incidence.cos());
+                    chsin.atan2(chcos)
+                } else {
+                    s0.incidence + (s1.incidence - s0.incidence) * tm
+                };
+                let (w0, w1) = if avl {
+                    ((1.0 - tm) * s0.chord / cm, tm * s1.chord / cm)
+                } else {
+                    (1.0 - tm, tm)
+                };
                 let span_dir = sub(le_b, le_a);
                 let n0 = unit(cross([1.0, 0.0, 0.0], span_dir));
                 if norm(cross([1.0, 0.0, 0.0], span_dir)) < 1e-12 {
@@ -385,15 +428,7 @@ pub fn panelize_with(
                 let stripctl: Vec<(usize, f64, f64, f64, f64, V3, f64)> = segctl
                     .iter()
                     .map(|&(i, g0, g1, x0, x1, hv, sd)| {
-                        (
-                            i,
-                            g0 + (g1 - g0) * tm,
-                            0.0,
-                            x0 + (x1 - x0) * tm,
-                            0.0,
-                            hv,
-                            sd,
-                        )
+                        (i, g0 + (g1 - g0) * tm, 0.0, w0 * x0 + w1 * x1, 0.0, hv, sd)
                     })
                     .collect();
                 let base_strip = strips.len();
@@ -404,7 +439,7 @@ pub fn panelize_with(
                     let a = add(le_a, [fv * ca, 0.0, 0.0]);
                     let b = add(le_b, [fv * cb, 0.0, 0.0]);
                     let cp = add(le_m, [fc * cm, 0.0, 0.0]);
-                    let slope = camber_slope(&s0.camber, &s1.camber, tm, fc);
+                    let slope = w0 * s0.camber.slope(fc) + w1 * s1.camber.slope(fc);
                     let phi = slope.atan() - inc;
                     let normal = add(scale([1.0, 0.0, 0.0], -phi.sin()), scale(n0, phi.cos()));
                     let mut dn = Vec::new();
@@ -505,11 +540,6 @@ pub fn panelize_with(
         ));
     }
     Ok((panels, strips, controls))
-}
-
-/// Camber slope at chord fraction `x`, interpolated linearly between two sections (AVL's rule).
-fn camber_slope(c0: &Camber, c1: &Camber, t: f64, x: f64) -> f64 {
-    (1.0 - t) * c0.slope(x) + t * c1.slope(x)
 }
 
 /// Aerodynamic state of a lattice evaluation: angles in rad, rates nondimensional in stability
