@@ -15,19 +15,10 @@
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::Path;
-use std::process::Command;
 
-fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
-}
+#[path = "support/cli.rs"]
+mod cli;
+use cli::run_code as run;
 
 /// CSV rows as column-name → text maps.
 fn read_csv(path: &Path) -> (Vec<String>, Vec<HashMap<String, String>>) {

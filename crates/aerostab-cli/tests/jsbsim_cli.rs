@@ -12,25 +12,16 @@
 
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Command;
+
+#[path = "support/cli.rs"]
+mod cli;
+use cli::run;
 
 #[path = "../../aerostab/tests/support/jsbsim_dir.rs"]
 mod jsbsim_dir;
 
 fn aircraft_dir() -> Option<PathBuf> {
     jsbsim_dir::aircraft_dir("jsbsim_cli")
-}
-
-fn run(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
 }
 
 /// Value after `key` on the line starting with it in import-jsbsim's trim printout.

@@ -6,30 +6,9 @@
 use serde_json::Value;
 use std::process::Command;
 
-/// Runs the binary: (exit code, stdout, stderr).
-fn run_code(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
-}
-
-fn run(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_aerostab"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).to_string(),
-        String::from_utf8_lossy(&out.stderr).to_string(),
-    )
-}
+#[path = "support/cli.rs"]
+mod cli;
+use cli::{run, run_code};
 
 #[test]
 fn trim_json_reproduces_table_3_6_3_nominal() {

@@ -410,16 +410,29 @@ pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
     })
 }
 
-/// Names every eigenvalue of `info` by [`crate::modes::identify_coupled`] on its shares.
-fn name_modes(info: &mut [ModeInfo; 8]) {
-    let coupled: Vec<crate::modes::CoupledEigenvalue> = info
-        .iter()
+/// The eigenvalues of `info` with their shares, as [`crate::modes::identify_coupled`] takes them.
+fn coupled_of(info: &[ModeInfo]) -> Vec<crate::modes::CoupledEigenvalue> {
+    info.iter()
         .map(|m| crate::modes::CoupledEigenvalue {
             value: m.eigenvalue,
             longitudinal_share: m.longitudinal_share,
             sideslip_share: m.directional_share,
         })
-        .collect();
+        .collect()
+}
+
+impl Stability {
+    /// The eigenvalues with their longitudinal and sideslip shares, for
+    /// [`crate::modes::identify_coupled`] and [`crate::modes::split_coupled`] (the mode tables
+    /// of `aerostab linearize`).
+    pub fn coupled_eigenvalues(&self) -> Vec<crate::modes::CoupledEigenvalue> {
+        coupled_of(&self.modes)
+    }
+}
+
+/// Names every eigenvalue of `info` by [`crate::modes::identify_coupled`] on its shares.
+fn name_modes(info: &mut [ModeInfo; 8]) {
+    let coupled = coupled_of(info);
     let (lon, lat) = crate::modes::identify_coupled(&coupled);
     for m in info.iter_mut() {
         let lam = m.eigenvalue;

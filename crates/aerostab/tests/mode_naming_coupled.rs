@@ -18,7 +18,7 @@
 use aerostab::eigen::C64;
 use aerostab::linearise::{self, Linearisation};
 use aerostab::model::Aircraft;
-use aerostab::modes::{self, CoupledEigenvalue};
+use aerostab::modes;
 use aerostab::trim::{self, LevelSpec, SideslipOutcome, SideslipSpec};
 use aerostab::units::M_PER_FT;
 use std::collections::BTreeMap;
@@ -27,15 +27,7 @@ use std::collections::BTreeMap;
 /// eigenvalue), one entry per eigenvalue.
 fn both_names(lin: &Linearisation) -> Vec<(String, String, C64)> {
     let st = linearise::stability(lin).expect("eigenvalues");
-    let coupled: Vec<CoupledEigenvalue> = st
-        .modes
-        .iter()
-        .map(|m| CoupledEigenvalue {
-            value: m.eigenvalue,
-            longitudinal_share: m.longitudinal_share,
-            sideslip_share: m.directional_share,
-        })
-        .collect();
+    let coupled = st.coupled_eigenvalues();
     let (lon, lat) = modes::identify_coupled(&coupled);
     let general: Vec<&modes::Mode> = lon.iter().chain(lat.iter()).collect();
     st.modes

@@ -5,7 +5,7 @@
 use super::trim::{trim_json, units_json, TrimArgs};
 use super::CmdResult;
 use aerostab::linearise::{self, Stability, INPUT_NAMES, INPUT_UNITS};
-use aerostab::modes::{self, CoupledEigenvalue, ModeSet};
+use aerostab::modes::{self, ModeSet};
 use serde_json::{json, Value};
 
 /// Arguments of `aerostab linearize`.
@@ -22,15 +22,7 @@ pub struct Args {
 /// Modes in the form of `aerostab modes` (crate::modes::identify_coupled, fed with each
 /// eigenvalue's longitudinal and sideslip shares from the 8-state eigenvectors).
 pub fn modes_json(st: &Stability) -> Result<Value, serde_json::Error> {
-    let coupled: Vec<CoupledEigenvalue> = st
-        .modes
-        .iter()
-        .map(|m| CoupledEigenvalue {
-            value: m.eigenvalue,
-            longitudinal_share: m.longitudinal_share,
-            sideslip_share: m.directional_share,
-        })
-        .collect();
+    let coupled = st.coupled_eigenvalues();
     let (lon, lat) = modes::identify_coupled(&coupled);
     let (lon_eigs, lat_eigs) = modes::split_coupled(&coupled);
     let set = |eigs: Vec<aerostab::eigen::C64>, modes: Vec<modes::Mode>| ModeSet {
