@@ -102,32 +102,17 @@ pub struct Mode {
     pub stable: bool,
 }
 
-/// A group of eigenvalues forming one mode candidate.
-#[derive(Debug, Clone, Copy)]
-enum Group {
-    Pair(C64),
-    Real(f64),
-}
-
-impl Group {
-    fn magnitude(&self) -> f64 {
-        match self {
-            Group::Pair(l) => l.norm(),
-            Group::Real(r) => r.abs(),
-        }
-    }
-}
-
-fn groups(eigs: &[C64]) -> Vec<Group> {
-    let mut out = Vec::new();
-    for &l in eigs {
-        if is_real(l) {
-            out.push(Group::Real(l.re));
-        } else if l.im > 0.0 {
-            out.push(Group::Pair(l));
-        }
-    }
-    out
+/// The complex pairs (their +Im members, in the order given) and the real roots (sorted by
+/// decreasing |λ|) of an eigenvalue set.
+fn pairs_and_reals(eigs: &[C64]) -> (Vec<C64>, Vec<f64>) {
+    let pairs = eigs
+        .iter()
+        .copied()
+        .filter(|&l| !is_real(l) && l.im > 0.0)
+        .collect();
+    let mut reals: Vec<f64> = eigs.iter().filter(|&&l| is_real(l)).map(|l| l.re).collect();
+    reals.sort_by(|a, b| b.abs().total_cmp(&a.abs()));
+    (pairs, reals)
 }
 
 /// Mode of a complex pair `l` (Im > 0 or < 0).
@@ -185,54 +170,23 @@ pub fn split_mode(name: &str, r1: f64, r2: f64) -> Mode {
     }
 }
 
-fn group_mode(name: &str, g: Group) -> Mode {
-    match g {
-        Group::Pair(l) => pair_mode(name, l),
-        Group::Real(r) => real_mode(name, r),
-    }
-}
-
-fn sorted_desc(mut v: Vec<Group>) -> Vec<Group> {
-    v.sort_by(|a, b| b.magnitude().total_cmp(&a.magnitude()));
-    v
-}
-
 /// Names the longitudinal modes of eigenvalue set `eigs` (rules in the module docs).
 pub fn identify_longitudinal(eigs: &[C64]) -> Vec<Mode> {
-    let g = groups(eigs);
-    let pairs = sorted_desc(
-        g.iter()
-            .copied()
-            .filter(|x| matches!(x, Group::Pair(_)))
-            .collect(),
-    );
-    let reals: Vec<f64> = {
-        let mut r: Vec<f64> = g
-            .iter()
-            .filter_map(|x| {
-                if let Group::Real(r) = x {
-                    Some(*r)
-                } else {
-                    None
-                }
-            })
-            .collect();
-        r.sort_by(|a, b| b.abs().total_cmp(&a.abs()));
-        r
-    };
+    let (mut pairs, reals) = pairs_and_reals(eigs);
+    pairs.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
     let mut out = Vec::new();
     match (pairs.as_slice(), reals.as_slice()) {
         ([sp, ph], []) => {
-            out.push(group_mode("short_period", *sp));
-            out.push(group_mode("phugoid", *ph));
+            out.push(pair_mode("short_period", *sp));
+            out.push(pair_mode("phugoid", *ph));
         }
         ([p], [r1, r2]) => {
-            if p.magnitude() >= (r1 * r2).abs().sqrt() {
-                out.push(group_mode("short_period", *p));
+            if p.norm() >= (r1 * r2).abs().sqrt() {
+                out.push(pair_mode("short_period", *p));
                 out.push(split_mode("phugoid", *r1, *r2));
             } else {
                 out.push(split_mode("short_period", *r1, *r2));
-                out.push(group_mode("phugoid", *p));
+                out.push(pair_mode("phugoid", *p));
             }
         }
         ([], [a, b, c, d]) => {
@@ -242,7 +196,7 @@ pub fn identify_longitudinal(eigs: &[C64]) -> Vec<Mode> {
         _ => {
             let names = ["short_period", "phugoid"];
             for (i, p) in pairs.iter().enumerate() {
-                out.push(group_mode(
+                out.push(pair_mode(
                     names.get(i).copied().unwrap_or("longitudinal_other"),
                     *p,
                 ));
@@ -259,28 +213,7 @@ pub fn identify_longitudinal(eigs: &[C64]) -> Vec<Mode> {
 /// |v_β|/(|v_β| + |v_φ|) of λ's eigenvector and is used only to tell the Dutch roll from a
 /// roll-spiral oscillation (two complex pairs, or one pair beside two real roots).
 pub fn identify_lateral(eigs: &[C64], sideslip_share: impl Fn(C64) -> f64) -> Vec<Mode> {
-    let g = groups(eigs);
-    let pairs: Vec<C64> = g
-        .iter()
-        .filter_map(|x| {
-            if let Group::Pair(l) = x {
-                Some(*l)
-            } else {
-                None
-            }
-        })
-        .collect();
-    let mut reals: Vec<f64> = g
-        .iter()
-        .filter_map(|x| {
-            if let Group::Real(r) = x {
-                Some(*r)
-            } else {
-                None
-            }
-        })
-        .collect();
-    reals.sort_by(|a, b| b.abs().total_cmp(&a.abs()));
+    let (pairs, reals) = pairs_and_reals(eigs);
     let mut out = Vec::new();
     match (pairs.as_slice(), reals.as_slice()) {
         ([p], [r1, r2]) => {
