@@ -276,16 +276,45 @@ pub struct SideslipTrim {
     pub speed_of_sound: f64,
 }
 
+/// The 13-state vector of a steady flight: speed (m/s), α, β, φ, θ (rad), body rates
+/// [p, q, r] (rad/s), altitude (m) and engine power (%); heading and position zero.
+#[allow(clippy::too_many_arguments)]
+fn steady_vector(
+    speed: f64,
+    alpha: f64,
+    beta: f64,
+    phi: f64,
+    theta: f64,
+    rates: [f64; 3],
+    altitude: f64,
+    power: f64,
+) -> State {
+    let mut x = State::zeros();
+    x[ix::V] = speed;
+    x[ix::ALPHA] = alpha;
+    x[ix::BETA] = beta;
+    x[ix::PHI] = phi;
+    x[ix::THETA] = theta;
+    x[ix::P] = rates[0];
+    x[ix::Q] = rates[1];
+    x[ix::R] = rates[2];
+    x[ix::ALT] = altitude;
+    x[ix::POW] = power;
+    x
+}
+
 impl Trimmed for SideslipTrim {
     fn steady_state(&self) -> SteadyState {
-        let mut x = State::zeros();
-        x[ix::V] = self.speed;
-        x[ix::ALPHA] = self.alpha;
-        x[ix::BETA] = self.beta;
-        x[ix::PHI] = self.phi;
-        x[ix::THETA] = self.theta;
-        x[ix::ALT] = self.altitude;
-        x[ix::POW] = self.power;
+        let x = steady_vector(
+            self.speed,
+            self.alpha,
+            self.beta,
+            self.phi,
+            self.theta,
+            [0.0; 3],
+            self.altitude,
+            self.power,
+        );
         let (thrust, throttle) = match self.throttle {
             Some(t) => (ThrustSetting::Engine { power: self.power }, t),
             None => (
@@ -658,17 +687,16 @@ pub struct LevelTrim {
 
 impl Trimmed for LevelTrim {
     fn steady_state(&self) -> SteadyState {
-        let mut x = State::zeros();
-        x[ix::V] = self.speed;
-        x[ix::ALPHA] = self.alpha;
-        x[ix::BETA] = self.beta;
-        x[ix::PHI] = self.phi;
-        x[ix::THETA] = self.theta;
-        x[ix::P] = self.rates[0];
-        x[ix::Q] = self.rates[1];
-        x[ix::R] = self.rates[2];
-        x[ix::ALT] = self.altitude;
-        x[ix::POW] = self.power;
+        let x = steady_vector(
+            self.speed,
+            self.alpha,
+            self.beta,
+            self.phi,
+            self.theta,
+            self.rates,
+            self.altitude,
+            self.power,
+        );
         SteadyState {
             state: x,
             controls: self.controls,
