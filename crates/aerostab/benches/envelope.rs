@@ -5,46 +5,12 @@
 
 use aerostab::criteria::CriteriaOptions;
 use aerostab::envelope::nonlinear::{ControlMode, NonlinearOptions, NonlinearSolver};
-use aerostab::envelope::output::{MapCell, Verdict};
-use aerostab::envelope::{self, Axis, Grid, PointResult, PointSolver, RowSink, SweepOptions};
+use aerostab::envelope::{self, Axis, Grid, PointSolver, SweepOptions};
 use std::hint::black_box;
 use std::time::Instant;
 
-struct Count(usize);
-impl RowSink for Count {
-    fn row(
-        &mut self,
-        _i: usize,
-        row: &[PointResult],
-        _prepared: Option<String>,
-    ) -> aerostab::Result<()> {
-        self.0 += row
-            .iter()
-            .filter(|p| MapCell::of(p).eigen == Verdict::Stable)
-            .count();
-        Ok(())
-    }
-}
-
 fn points_per_second<S: PointSolver>(solver: &S, grid: &Grid, threads: usize) -> f64 {
-    let mut best = f64::INFINITY;
-    for _ in 0..3 {
-        let mut sink = Count(0);
-        let t = Instant::now();
-        envelope::sweep(
-            solver,
-            grid,
-            &SweepOptions {
-                threads,
-                ..Default::default()
-            },
-            &mut sink,
-            &|_| {},
-        )
-        .expect("sweep");
-        best = best.min(t.elapsed().as_secs_f64());
-        black_box(sink.0);
-    }
+    let (best, _) = envelope::bench::sweep_seconds(solver, grid, threads, 3).expect("sweep");
     grid.len() as f64 / best
 }
 

@@ -7,8 +7,7 @@ use super::CmdResult;
 use aerostab::criteria::CriteriaOptions;
 use aerostab::envelope::nonlinear::{ControlMode, NonlinearOptions, NonlinearSolver};
 use aerostab::envelope::output::{MapCell, Recorder};
-use aerostab::envelope::{self, Axis, Grid, PointResult, PointSolver, RowSink, SweepOptions};
-use std::hint::black_box;
+use aerostab::envelope::{self, Axis, Grid, PointResult, PointSolver, SweepOptions};
 use std::time::Instant;
 
 /// JSBSim 1.3.3 F-16 trim rate measured on this kind of machine, trims/s (NUMERICS.md).
@@ -34,29 +33,6 @@ pub struct Args {
     pub threads: usize,
 }
 
-/// Counts points and keeps one compact cell per point (as the maps do) so nothing is optimised
-/// away, without writing a CSV.
-struct CountingSink {
-    points: usize,
-    stable: usize,
-}
-
-impl RowSink for CountingSink {
-    fn row(
-        &mut self,
-        _i: usize,
-        row: &[PointResult],
-        _prepared: Option<String>,
-    ) -> aerostab::Result<()> {
-        for p in row {
-            let c = MapCell::of(p);
-            self.points += 1;
-            self.stable += usize::from(c.eigen == envelope::output::Verdict::Stable);
-        }
-        Ok(())
-    }
-}
-
 fn best_of<F: FnMut() -> aerostab::Result<()>>(repeat: usize, mut f: F) -> aerostab::Result<f64> {
     let mut best = f64::INFINITY;
     for _ in 0..repeat.max(1) {
@@ -80,27 +56,7 @@ pub fn bench_solver<S: PointSolver>(solver: &S, grid: &Grid, args: &Args, name: 
     let n = grid.len() as f64;
     let rss0 = peak_rss_bytes();
     let run = |threads: usize| {
-        best_of(args.repeat, || {
-            let mut sink = CountingSink {
-                points: 0,
-                stable: 0,
-            };
-            envelope::sweep(
-                solver,
-                grid,
-                &SweepOptions {
-                    threads,
-                    ..Default::default()
-                },
-                &mut sink,
-                &|_| {},
-            )?;
-            black_box(sink.stable);
-            if sink.points != grid.len() {
-                return Err(aerostab::Error::numerical("bench", "the sweep lost points"));
-            }
-            Ok(())
-        })
+        envelope::bench::sweep_seconds(solver, grid, threads, args.repeat).map(|(t, _)| t)
     };
     let t1 = run(1)?;
     let all = SweepOptions {

@@ -2,6 +2,8 @@
 //! per-point floor of the eigenvalue method is one 8×8 balanced bounded-Schur solve
 //! ([`crate::eigen::eigenvalues`]); NUMERICS.md measured about 5 µs single-threaded here.
 
+use super::output::{MapCell, Verdict};
+use super::{Grid, PointResult, PointSolver, RowSink, SweepOptions};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -33,4 +35,61 @@ pub fn eigen_solve_ns(count: usize, passes: usize) -> f64 {
         best = best.min(t.elapsed().as_secs_f64());
     }
     best / mats.len() as f64 * 1e9
+}
+
+/// Counts points and eigen-stable points through the compact per-point cell the maps keep, so
+/// nothing is optimised away, without writing a CSV.
+struct CountingSink {
+    points: usize,
+    stable: usize,
+}
+
+impl RowSink for CountingSink {
+    fn row(
+        &mut self,
+        _i: usize,
+        row: &[PointResult],
+        _prepared: Option<String>,
+    ) -> crate::Result<()> {
+        for p in row {
+            self.points += 1;
+            self.stable += usize::from(MapCell::of(p).eigen == Verdict::Stable);
+        }
+        Ok(())
+    }
+}
+
+/// Best wall time (s) of `passes` sweeps of `solver` over `grid` on `threads` threads, and the
+/// number of eigenvalue-stable points of one sweep. Errors when a sweep fails or loses points.
+pub fn sweep_seconds<S: PointSolver>(
+    solver: &S,
+    grid: &Grid,
+    threads: usize,
+    passes: usize,
+) -> crate::Result<(f64, usize)> {
+    let mut best = f64::INFINITY;
+    let mut stable = 0;
+    for _ in 0..passes.max(1) {
+        let mut sink = CountingSink {
+            points: 0,
+            stable: 0,
+        };
+        let t = Instant::now();
+        super::sweep(
+            solver,
+            grid,
+            &SweepOptions {
+                threads,
+                ..Default::default()
+            },
+            &mut sink,
+            &|_| {},
+        )?;
+        best = best.min(t.elapsed().as_secs_f64());
+        if sink.points != grid.len() {
+            return Err(crate::Error::numerical("bench", "the sweep lost points"));
+        }
+        stable = black_box(sink.stable);
+    }
+    Ok((best, stable))
 }
