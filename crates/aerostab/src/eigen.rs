@@ -122,6 +122,34 @@ where
     Ok(out)
 }
 
+/// Eigenvalues of a square matrix of run-time size 1…16 (state-space models whose size
+/// depends on the flight model: held engine states), by [`eigenvalues`] on the fixed size.
+/// Errors: not square, larger than 16, or as [`eigenvalues`].
+pub fn eigenvalues_dyn(a: &nalgebra::DMatrix<f64>) -> Result<Vec<C64>> {
+    if a.nrows() != a.ncols() {
+        return Err(Error::numerical(
+            "eigenvalues",
+            format!("the matrix is {}×{}, not square", a.nrows(), a.ncols()),
+        ));
+    }
+    macro_rules! fixed {
+        ($($n:literal),*) => {
+            match a.nrows() {
+                $($n => {
+                    let m = SMatrix::<f64, $n, $n>::from_fn(|i, j| a[(i, j)]);
+                    eigenvalues(&m).map(|e| e.to_vec())
+                })*
+                0 => Ok(Vec::new()),
+                n => Err(Error::numerical(
+                    "eigenvalues",
+                    format!("{n}×{n} is larger than the 16×16 this solver handles"),
+                )),
+            }
+        };
+    }
+    fixed!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16)
+}
+
 /// Real Schur eigenvalues of `b`; when nalgebra's shifted QR stalls (about 1 in 10⁶ random
 /// matrices), retries on orthogonal similarities H b H with fixed Householder reflectors
 /// H = I − 2 v vᵀ / vᵀv. The spectrum is unchanged (exactly, up to rounding), but the QR

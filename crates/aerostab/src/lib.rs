@@ -20,10 +20,12 @@
 
 pub mod atmosphere;
 pub mod criteria;
+pub mod dynamics;
 pub mod eigen;
 pub mod envelope;
 pub mod eom;
 pub mod error;
+pub mod flight_model;
 pub mod geometry;
 pub mod jsbsim;
 pub mod linear;

@@ -16,10 +16,12 @@ pub mod csv;
 pub mod engine;
 pub mod f16;
 pub mod file;
+pub mod flight;
 pub mod table;
 
 pub use air::{Air, AtmosphereModel};
 pub use engine::Engine;
+pub use flight::TabulatedModel;
 use table::{Table1, Table2};
 
 use crate::units::RAD_PER_DEG;

@@ -12,6 +12,8 @@
 //!
 //! Everything is on fixed-size nalgebra matrices: no heap allocation per trim.
 
+pub mod general;
+
 use crate::eom::{self, ix, Frozen, State, State8, ThrustSetting};
 use crate::model::engine::{throttle_for_power, throttle_gearing};
 use crate::model::{AeroState, Air, Aircraft, Controls, DataPolicy};

@@ -12,6 +12,8 @@
 //!
 //! Modes are named by eigenvector participation ([`Mode`]); see [`stability`].
 
+pub mod general;
+
 use crate::eigen::{self, C64};
 use crate::eom::{self, State8, STATE8_NAMES};
 use crate::model::{Aircraft, Controls};
