@@ -22,6 +22,7 @@ pub mod aero;
 mod compile;
 pub mod export;
 pub mod expr;
+pub mod flight;
 pub mod mass_balance;
 pub mod metrics;
 pub mod properties;
@@ -35,6 +36,7 @@ pub use aero::{
     AeroResult, Aerodynamics, AirState, Coefficients, ForceFrame, OUT_OF_GROUND_EFFECT,
 };
 pub use compile::InputInfo;
+pub use flight::JsbsimAircraft;
 pub use mass_balance::MassProperties;
 pub use metrics::Metrics;
 pub use propulsion::ThrustLine;

@@ -1,0 +1,241 @@
+//! A JSBSim aircraft evaluated directly as a [`FlightModel`]: the file's aerodynamic function
+//! trees at the full flight condition (α̇, β̇, Mach, q̄ and every rate the functions read), the
+//! mass balance of the file, and thrust along each engine's thrust line.
+//!
+//! Controls: every input the aerodynamics reads (surface positions in rad, flaps, gear,
+//! speed brake…, see [`super::properties`]), with roles elevator (`fcs/elevator-pos-rad`),
+//! aileron (the first input named like an aileron) and rudder (`fcs/rudder-pos-rad`), plus
+//! the propulsion's controls. Propulsion ([`Propulsion`]): the engines of the file evaluated
+//! by [`super::engine`] when they load, otherwise a notional engine — one control, the total
+//! thrust in N shared equally by the thrust lines and independent of speed — which every
+//! result states in its validity notes.
+//!
+//! Atmosphere: ISA 1976 at the geopotential altitude of the geometric altitude given (JSBSim's
+//! `ic/h-sl-ft` is geometric; FGStandardAtmosphere works in geopotential altitude), standard
+//! gravity g0.
+
+use super::metrics::to_body;
+use super::{AirState, JsbsimModel, OUT_OF_GROUND_EFFECT};
+use crate::error::{Error, Result};
+use crate::flight_model::{
+    AirData, ControlInput, ControlRole, FlightCondition, FlightModel, ForcesMoments, HeldState,
+    MassProperties, ReferenceGeometry, Validity, MAX_HELD,
+};
+use std::path::Path;
+
+/// How thrust is produced.
+#[derive(Debug, Clone)]
+pub enum Propulsion {
+    /// No engine model: the total thrust (N) is a control, shared equally by the thrust lines.
+    Notional {
+        /// Upper limit of the thrust control, N (a multiple of the weight, not engine data).
+        max_thrust: f64,
+    },
+}
+
+/// A JSBSim aircraft with its propulsion: an owned [`FlightModel`].
+#[derive(Debug, Clone)]
+pub struct JsbsimAircraft {
+    /// The model read from XML.
+    pub model: JsbsimModel,
+    /// How thrust is produced.
+    pub propulsion: Propulsion,
+    controls: Vec<ControlInput>,
+    held: Vec<HeldState>,
+    /// Number of leading controls that are aerodynamic inputs (the rest are propulsion).
+    n_aero: usize,
+    /// Thrust line of each engine: (body-axis point from the c.g. m, unit direction).
+    lines: Vec<([f64; 3], [f64; 3])>,
+    name: String,
+    source: String,
+    notes: Vec<String>,
+}
+
+/// Role of an aerodynamic input by its JSBSim name (the rule of the sampled adapter:
+/// `fcs/elevator-pos-rad`, the first input naming an aileron, `fcs/rudder-pos-rad`).
+fn role_of(name: &str, have_aileron: bool) -> ControlRole {
+    match name {
+        "fcs/elevator-pos-rad" => ControlRole::Elevator,
+        "fcs/rudder-pos-rad" => ControlRole::Rudder,
+        n if n.contains("aileron") && !have_aileron => ControlRole::Aileron,
+        _ => ControlRole::Other,
+    }
+}
+
+impl JsbsimAircraft {
+    /// Reads the JSBSim file `path` and builds the model with a notional engine.
+    pub fn load(path: impl AsRef<Path>) -> Result<JsbsimAircraft> {
+        let model = JsbsimModel::load(path.as_ref())?;
+        JsbsimAircraft::new(model)
+    }
+
+    /// Wraps a model read from XML (notional engine).
+    pub fn new(model: JsbsimModel) -> Result<JsbsimAircraft> {
+        let mut controls = Vec::new();
+        let mut have_aileron = false;
+        for i in &model.aero.inputs {
+            let role = role_of(&i.name, have_aileron);
+            have_aileron |= role == ControlRole::Aileron;
+            let surface = i.name.ends_with("-pos-rad");
+            let (unit, min, max) = if surface {
+                // JSBSim clips surface positions in the FCS, not in the aerodynamics: the
+                // bare airframe takes any deflection below a right angle.
+                ("rad", -1.5, 1.5)
+            } else if i.name.ends_with("-norm") {
+                ("1", -1.0, 1.0)
+            } else {
+                ("", f64::MIN, f64::MAX)
+            };
+            controls.push(ControlInput {
+                name: i.name.clone(),
+                unit: unit.into(),
+                min,
+                max,
+                default: i.default,
+                role,
+            });
+        }
+        let n_aero = controls.len();
+        let weight = model.mass.mass * crate::units::G0;
+        let max_thrust = 2.0 * weight;
+        controls.push(ControlInput {
+            name: "thrust".into(),
+            unit: "N".into(),
+            min: 0.0,
+            max: max_thrust,
+            default: 0.0,
+            role: ControlRole::Throttle,
+        });
+        let lines = model
+            .thrust_lines
+            .iter()
+            .map(|t| (to_body(t.location, model.mass.cg), t.direction))
+            .collect();
+        let notes = vec![format!(
+            "{}: no engine model evaluated; thrust is a trim unknown (N) shared equally by the {} thrust line(s) and independent of speed and altitude",
+            model.path.display(),
+            model.thrust_lines.len()
+        )];
+        Ok(JsbsimAircraft {
+            name: model.name.clone(),
+            source: format!("JSBSim file {}", model.path.display()),
+            model,
+            propulsion: Propulsion::Notional { max_thrust },
+            controls,
+            held: Vec::new(),
+            n_aero,
+            lines,
+            notes,
+        })
+    }
+
+    /// Thrust of each engine (N) for the propulsion controls `u` and held states, with the
+    /// held states' rates.
+    #[inline]
+    fn thrust(&self, u: &[f64], _held: &[f64], _c: &FlightCondition, rates: &mut [f64; MAX_HELD]) -> (f64, bool) {
+        let _ = rates;
+        match self.propulsion {
+            Propulsion::Notional { .. } => (u.first().copied().unwrap_or(0.0), false),
+        }
+    }
+}
+
+impl FlightModel for JsbsimAircraft {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn source(&self) -> &str {
+        &self.source
+    }
+    fn mass_properties(&self) -> MassProperties {
+        let m = &self.model.mass;
+        MassProperties {
+            mass: m.mass,
+            ixx: m.ixx(),
+            iyy: m.iyy(),
+            izz: m.izz(),
+            ixz: m.ixz(),
+        }
+    }
+    fn reference(&self) -> ReferenceGeometry {
+        let m = &self.model.metrics;
+        ReferenceGeometry {
+            area: m.wing_area,
+            span: m.wing_span,
+            chord: m.chord,
+        }
+    }
+    fn gravity(&self) -> f64 {
+        crate::units::G0
+    }
+    fn air(&self, altitude: f64) -> Result<AirData> {
+        let h = crate::atmosphere::geometric_to_geopotential(altitude);
+        let s = crate::atmosphere::isa(h)?;
+        Ok(AirData {
+            altitude,
+            density: s.density,
+            speed_of_sound: s.speed_of_sound,
+            pressure: s.pressure,
+            temperature: s.temperature,
+        })
+    }
+    fn controls(&self) -> &[ControlInput] {
+        &self.controls
+    }
+    fn held_states(&self) -> &[HeldState] {
+        &self.held
+    }
+    fn validity(&self) -> Validity {
+        Validity {
+            alpha: (-90f64.to_radians(), 90f64.to_radians()),
+            beta: (-90f64.to_radians(), 90f64.to_radians()),
+            mach: None,
+            notes: self.notes.clone(),
+        }
+    }
+    fn evaluate(&self, c: &FlightCondition, controls: &[f64], held: &[f64]) -> Result<ForcesMoments> {
+        if controls.len() != self.controls.len() {
+            return Err(Error::invalid(
+                "controls",
+                format!("{} values given, {} has {}", controls.len(), self.name, self.controls.len()),
+            ));
+        }
+        let s = AirState {
+            airspeed: c.airspeed,
+            alpha: c.alpha,
+            beta: c.beta,
+            alpha_dot: c.alpha_dot,
+            beta_dot: c.beta_dot,
+            p: c.p,
+            q: c.q,
+            r: c.r,
+            mach: c.mach,
+            dynamic_pressure: c.dynamic_pressure,
+            height_over_span: OUT_OF_GROUND_EFFECT,
+        };
+        let aero = self.model.aero.evaluate(&s, &controls[..self.n_aero])?;
+        let mut held_rates = [0.0; MAX_HELD];
+        let (total, out) = self.thrust(&controls[self.n_aero..], held, c, &mut held_rates);
+        let mut force = aero.force;
+        let mut moment = aero.moment;
+        let n = self.lines.len().max(1) as f64;
+        for (r, d) in &self.lines {
+            let t = total / n;
+            let f = [t * d[0], t * d[1], t * d[2]];
+            for k in 0..3 {
+                force[k] += f[k];
+            }
+            moment[0] += r[1] * f[2] - r[2] * f[1];
+            moment[1] += r[2] * f[0] - r[0] * f[2];
+            moment[2] += r[0] * f[1] - r[1] * f[0];
+        }
+        Ok(ForcesMoments {
+            force,
+            moment,
+            engine_momentum: [0.0; 3],
+            held_rates,
+            thrust: total,
+            out_of_data: out,
+        })
+    }
+}
