@@ -3,6 +3,7 @@
 pub mod aero_plot;
 pub mod bench;
 pub mod derivatives;
+pub mod direct;
 pub mod envelope;
 pub mod import_jsbsim;
 pub mod linearize;

@@ -497,6 +497,9 @@ pub struct Args {
 /// is still printed — as JSON with `"converged": false` under `--json`); 2 an error (bad
 /// input, invalid specification).
 pub fn run(args: &Args) -> CmdResult {
+    if let Some(path) = super::direct::direct_path(&args.trim) {
+        return super::direct::trim(&args.trim, &path, args.json);
+    }
     let ac = args.trim.aircraft()?;
     let r = args.trim.run_trim(&ac)?;
     let u = args.trim.units.system();

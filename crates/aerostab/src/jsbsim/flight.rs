@@ -132,7 +132,13 @@ impl JsbsimAircraft {
     /// Thrust of each engine (N) for the propulsion controls `u` and held states, with the
     /// held states' rates.
     #[inline]
-    fn thrust(&self, u: &[f64], _held: &[f64], _c: &FlightCondition, rates: &mut [f64; MAX_HELD]) -> (f64, bool) {
+    fn thrust(
+        &self,
+        u: &[f64],
+        _held: &[f64],
+        _c: &FlightCondition,
+        rates: &mut [f64; MAX_HELD],
+    ) -> (f64, bool) {
         let _ = rates;
         match self.propulsion {
             Propulsion::Notional { .. } => (u.first().copied().unwrap_or(0.0), false),
@@ -193,11 +199,21 @@ impl FlightModel for JsbsimAircraft {
             notes: self.notes.clone(),
         }
     }
-    fn evaluate(&self, c: &FlightCondition, controls: &[f64], held: &[f64]) -> Result<ForcesMoments> {
+    fn evaluate(
+        &self,
+        c: &FlightCondition,
+        controls: &[f64],
+        held: &[f64],
+    ) -> Result<ForcesMoments> {
         if controls.len() != self.controls.len() {
             return Err(Error::invalid(
                 "controls",
-                format!("{} values given, {} has {}", controls.len(), self.name, self.controls.len()),
+                format!(
+                    "{} values given, {} has {}",
+                    controls.len(),
+                    self.name,
+                    self.controls.len()
+                ),
             ));
         }
         let s = AirState {

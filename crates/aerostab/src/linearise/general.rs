@@ -270,3 +270,51 @@ fn finish<M: FlightModel + ?Sized>(
         out_of_data,
     }
 }
+
+/// The 8-state model of [`linearise_stability`] in the fixed-size form of
+/// [`super::Linearisation`] (B columns: elevator, throttle, aileron, rudder, the model's
+/// first control of each [`ControlRole`], zero when it has none), so
+/// [`super::stability`] names its modes with the same rules as every other path.
+pub fn to_linearisation<M: FlightModel + ?Sized>(
+    model: &M,
+    lin: &StateSpaceModel,
+) -> Result<super::Linearisation> {
+    use crate::flight_model::ControlRole;
+    if lin.a.nrows() != 8
+        || lin.a.ncols() != 8
+        || lin
+            .state_names
+            .iter()
+            .map(|s| s.as_str())
+            .ne(STABILITY_STATES)
+    {
+        return Err(Error::invalid(
+            "linearisation",
+            "not the 8-state stability model",
+        ));
+    }
+    let a = nalgebra::SMatrix::<f64, 8, 8>::from_fn(|i, j| lin.a[(i, j)]);
+    let mut b = nalgebra::SMatrix::<f64, 8, 4>::zeros();
+    let roles = [
+        ControlRole::Elevator,
+        ControlRole::Throttle,
+        ControlRole::Aileron,
+        ControlRole::Rudder,
+    ];
+    for (k, role) in roles.iter().enumerate() {
+        if let Some(i) = model.control_index(*role) {
+            for r in 0..8 {
+                b[(r, k)] = lin.b[(r, i)];
+            }
+        }
+    }
+    Ok(super::Linearisation {
+        a,
+        b,
+        descriptor: None,
+        state_names: crate::eom::STATE8_NAMES,
+        input_names: super::INPUT_NAMES,
+        x0: crate::eom::State8::from_fn(|k, _| lin.x0[k]),
+        out_of_data: lin.out_of_data,
+    })
+}

@@ -145,17 +145,18 @@ impl FlightModel for TabulatedModel {
         held: &[f64],
     ) -> Result<ForcesMoments> {
         let ac = &self.aircraft;
-        let [elevator, aileron, rudder, throttle] =
-            match controls {
-                [e, a, r, t] => [*e, *a, *r, *t],
-                _ => return Err(Error::invalid(
+        let [elevator, aileron, rudder, throttle] = match controls {
+            [e, a, r, t] => [*e, *a, *r, *t],
+            _ => {
+                return Err(Error::invalid(
                     "controls",
                     format!(
                         "{} values given, the model has 4 (elevator, aileron, rudder, throttle)",
                         controls.len()
                     ),
-                )),
-            };
+                ))
+            }
+        };
         let power = held
             .first()
             .copied()

@@ -1,0 +1,244 @@
+//! `trim` and `linearize` of a JSBSim `--model X.xml` evaluated directly (the library's
+//! [`aerostab::flight_model::FlightModel`] path: every function tree at the condition's own
+//! Mach, q̄, α̇ and rates), instead of the sampled tables.
+
+use super::linearize::modes_json;
+use super::trim::{emit, exit_incomplete, units_json, TrimArgs};
+use super::CmdResult;
+use aerostab::flight_model::FlightModel;
+use aerostab::jsbsim::JsbsimAircraft;
+use aerostab::linearise::general::{
+    linearise_full, linearise_stability, to_linearisation, StateSpaceModel,
+};
+use aerostab::linearise::stability;
+use aerostab::trim::general::{trim_model, ModelTrimOutcome, TrimSpec};
+use aerostab::units::{UnitSystem, RAD_PER_DEG};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+/// The JSBSim file to evaluate directly, when `--model` names one and the trim is speed-given
+/// (steady-sideslip trims of JSBSim files still use the sampled tables).
+pub fn direct_path(args: &TrimArgs) -> Option<PathBuf> {
+    let p = args.model.model.as_ref()?;
+    (aerostab::model::Aircraft::is_jsbsim_file(p) && !args.sideslip).then(|| p.clone())
+}
+
+fn load(args: &TrimArgs, path: &PathBuf) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {
+    if args.xcg.is_some() || args.atmosphere.is_some() || args.extrapolate {
+        return Err("--xcg, --atmosphere and --extrapolate apply to tabulated models; a JSBSim file gives its own c.g. and atmosphere".into());
+    }
+    Ok(JsbsimAircraft::load(path)?)
+}
+
+fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
+    let len = args.units.system().length_to_si();
+    if args.alpha.is_some() || args.theta.is_some() || args.weight.is_some() {
+        return Err("--alpha, --theta and --weight belong to --sideslip trims".into());
+    }
+    let speed = args.speed.ok_or("give --speed")?;
+    if !(speed.is_finite() && speed > 0.0) {
+        return Err(format!("--speed {speed}: speed must be positive").into());
+    }
+    Ok(TrimSpec {
+        speed: speed * len,
+        altitude: args.altitude.si(len),
+        gamma: args.gamma * RAD_PER_DEG,
+        beta: args.beta.map(|b| b * RAD_PER_DEG),
+        turn_rate: args.turn_rate,
+        pull_up_rate: args.pull_up_rate,
+        controls: None,
+    })
+}
+
+/// JSON of a trim of a flight model: angles in degrees, lengths and forces in `u`.
+pub fn trim_json(model: &dyn FlightModel, out: &ModelTrimOutcome, u: UnitSystem) -> Value {
+    let len = u.length_to_si();
+    let t = match out {
+        ModelTrimOutcome::Untrimmable { reason, iterations } => {
+            return json!({"converged": false, "reason": reason.to_string(), "code": reason.code(), "iterations": iterations})
+        }
+        ModelTrimOutcome::Trimmed(t) => t,
+    };
+    let d = |x: f64| x / RAD_PER_DEG;
+    let controls: serde_json::Map<String, Value> = model
+        .controls()
+        .iter()
+        .zip(&t.controls)
+        .map(|(c, v)| {
+            let (value, unit) = if c.unit == "rad" {
+                (d(*v), "deg".to_string())
+            } else {
+                (*v, c.unit.clone())
+            };
+            (c.name.clone(), json!({"value": value, "unit": unit}))
+        })
+        .collect();
+    let held: serde_json::Map<String, Value> = model
+        .held_states()
+        .iter()
+        .zip(&t.held)
+        .map(|(h, v)| (h.name.clone(), json!({"value": v, "unit": h.unit})))
+        .collect();
+    let s = &t.state;
+    json!({
+        "converged": true,
+        "model": model.name(),
+        "source": model.source(),
+        "evaluation": "direct (the model's own functions at this condition)",
+        "speed": s[0] / len, "altitude": s[11] / len,
+        "mach": t.mach, "dynamic_pressure_pa": t.dynamic_pressure,
+        "alpha_deg": d(s[1]), "beta_deg": d(s[2]), "phi_deg": d(s[3]), "theta_deg": d(s[4]),
+        "gamma_deg": d(t.gamma),
+        "rates_rad_s": [s[6], s[7], s[8]],
+        "thrust": t.thrust / u.force_to_si(),
+        "controls": controls,
+        "held_states": held,
+        "iterations": t.iterations,
+        "residual_norm": t.residual_norm,
+        "out_of_data": t.out_of_data,
+        "validity_notes": model.validity().notes,
+    })
+}
+
+fn matrix(m: &nalgebra::DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
+            .collect(),
+    )
+}
+
+fn state_space_json(s: &StateSpaceModel) -> Value {
+    json!({
+        "states": s.state_names, "state_units": s.state_units,
+        "inputs": s.input_names, "input_units": s.input_units,
+        "outputs": s.output_names, "output_units": s.output_units,
+        "a": matrix(&s.a), "b": matrix(&s.b), "c": matrix(&s.c), "d": matrix(&s.d),
+        "x0": s.x0, "u0": s.u0, "out_of_data": s.out_of_data,
+    })
+}
+
+/// `aerostab trim --model X.xml` evaluated directly.
+pub fn trim(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
+    let model = load(args, path)?;
+    let out = trim_model(&model, &spec(args)?, None);
+    let u = args.units.system();
+    let v = trim_json(&model, &out, u);
+    let text = if as_json {
+        format!(
+            "{}\n",
+            serde_json::to_string_pretty(&json!({"trim": v, "units": units_json(u)}))?
+        )
+    } else {
+        text_of(&model, &v)
+    };
+    emit(&text)?;
+    if out.trim().is_none() {
+        exit_incomplete();
+    }
+    Ok(())
+}
+
+fn text_of(model: &dyn FlightModel, v: &Value) -> String {
+    use std::fmt::Write;
+    let mut o = String::new();
+    let _ = writeln!(o, "{} ({})", model.name(), model.source());
+    if v["converged"] != json!(true) {
+        let _ = writeln!(o, "UNTRIMMABLE: {}", v["reason"].as_str().unwrap_or(""));
+        return o;
+    }
+    for k in [
+        "speed",
+        "altitude",
+        "mach",
+        "dynamic_pressure_pa",
+        "alpha_deg",
+        "beta_deg",
+        "phi_deg",
+        "theta_deg",
+        "thrust",
+    ] {
+        let _ = writeln!(o, "  {k:<20} {:.6}", v[k].as_f64().unwrap_or(f64::NAN));
+    }
+    if let Some(c) = v["controls"].as_object() {
+        for (name, x) in c {
+            let _ = writeln!(
+                o,
+                "  {name:<36} {:>12.6} {}",
+                x["value"].as_f64().unwrap_or(f64::NAN),
+                x["unit"].as_str().unwrap_or("")
+            );
+        }
+    }
+    for n in v["validity_notes"].as_array().into_iter().flatten() {
+        let _ = writeln!(o, "  NOTE: {}", n.as_str().unwrap_or(""));
+    }
+    o
+}
+
+/// `aerostab linearize --model X.xml` evaluated directly: the 8-state model of paper 000
+/// (density and held states frozen at trim) with its modes, and the full model.
+pub fn linearize(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
+    let model = load(args, path)?;
+    let out = trim_model(&model, &spec(args)?, None);
+    let u = args.units.system();
+    let t = match &out {
+        ModelTrimOutcome::Trimmed(t) => t,
+        ModelTrimOutcome::Untrimmable { reason, .. } => {
+            return Err(format!("cannot linearise: the point is untrimmable — {reason}").into())
+        }
+    };
+    let lin8 = linearise_stability(&model, t)?;
+    let full = linearise_full(&model, t)?;
+    let st = stability(&to_linearisation(&model, &lin8)?)?;
+    if as_json {
+        let v = json!({
+            "trim": trim_json(&model, &out, u),
+            "states": lin8.state_names,
+            "state_units": lin8.state_units,
+            "stability_model": state_space_json(&lin8),
+            "full_model": state_space_json(&full),
+            "descriptor": "solved: the alpha-dot and beta-dot terms are in A (A = (I - df/dxdot)^-1 df/dx)",
+            "eigenvalues": st.eigenvalues.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>(),
+            "stable": st.stable,
+            "max_real": st.max_real,
+            "least_stable": [st.least_stable.re, st.least_stable.im],
+            "critical_mode": st.critical_mode.name(),
+            "modes": modes_json(&st)?,
+            "out_of_data": lin8.out_of_data,
+            "units": {"matrices": "SI (m/s, rad, rad/s, N)", "trim": units_json(u)},
+        });
+        emit(&format!("{}\n", serde_json::to_string_pretty(&v)?))?;
+        return Ok(());
+    }
+    let mut o = text_of(&model, &trim_json(&model, &out, u));
+    use std::fmt::Write;
+    let _ = writeln!(
+        o,
+        "\nEigenvalues of the 8-state model (1/s; states {}):",
+        lin8.state_names.join(", ")
+    );
+    let _ = writeln!(
+        o,
+        "  {:<24} {:>12} {:>12} {:>10} {:>8}",
+        "mode", "re", "im", "wn rad/s", "zeta"
+    );
+    for m in &st.modes {
+        let _ = writeln!(
+            o,
+            "  {:<24} {:>12.6} {:>12.6} {:>10.5} {:>8.4}",
+            m.mode.name(),
+            m.eigenvalue.re,
+            m.eigenvalue.im,
+            m.natural_frequency,
+            m.damping_ratio
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\nVerdict: {}",
+        if st.stable { "STABLE" } else { "UNSTABLE" }
+    );
+    emit(&o)?;
+    Ok(())
+}
