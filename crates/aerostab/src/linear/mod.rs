@@ -13,6 +13,7 @@ pub mod axes;
 pub mod coefficients;
 pub mod derivatives;
 mod file;
+pub mod flight;
 pub mod model;
 pub mod nondimensional;
 
@@ -22,6 +23,7 @@ pub use derivatives::{
     AxisTrim, ControlDerivatives, Derivatives, LateralDerivatives, LongitudinalDerivatives,
     StateSpace,
 };
+pub use flight::DerivativeModel;
 pub use model::{FlightCondition, LinearModel, MassProperties, Reference};
 
 use crate::error::Result;

@@ -19,7 +19,8 @@ For each case (aircraft, altitude ft, true airspeed ft/s) this script:
      y_units; x0, u0, y0 are the operating point);
   4. computes the eigenvalues, natural frequency wn = |l| and damping ratio zeta = -Re l/|l| of
      the [Vt, Alpha, Theta, Q] and [Beta, P, R, Phi] sub-blocks of A (selected by state name)
-     and of the full A, and names the short period / phugoid / Dutch roll / roll / spiral roots
+     and of the full A (without the decoupled propeller Rpm states, whose columns are ~0;
+     the raw A's eigenvalues are listed too), and names the short period / phugoid / Dutch roll / roll / spiral roots
      with aerostab's rules (crates/aerostab/src/modes.rs); in the full A each named root is
      the eigenvalue nearest to the sub-block root.
 
@@ -34,9 +35,11 @@ directory) and reports how A changes:
               replaced by a zero property: removes state feedback (e.g. the 737 yaw damper).
 
 Usage: linearize_reference.py [--out FILE.json] [--case NAME,ALT_FT,VT_FPS ...]
-       [--no-defaults] [--diagnostics] [--summary]
+       [--no-defaults] [--set PROPERTY=VALUE ...] [--diagnostics] [--summary]
 Default cases: c172x at 4000 ft, 180 ft/s; 737 at 30000 ft, 750 ft/s. --case adds cases
-(e.g. --case f16,20000,700). Without --out (or with --out -) the JSON goes to stdout; JSBSim's
+(e.g. --case f16,20000,700). --set sets a property before run_ic in every case: the models
+keep their defaults otherwise, and the 737 then flies with gear/gear-pos-norm = 1 (gear down,
+CDgear included; --set gear/gear-cmd-norm=0 retracts it). Without --out (or with --out -) the JSON goes to stdout; JSBSim's
 own console output always goes to stderr. Exits 2 with a message on stderr when numpy or
 jsbsim is missing, 1 when a trim fails. Deterministic; about 2 s for the default cases (about
 8 s with --diagnostics).
@@ -60,9 +63,9 @@ except ImportError:
     sys.exit(2)
 try:
     import jsbsim
-except ImportError:
-    sys.stderr.write("linearize_reference.py: the Python package `jsbsim` is not installed "
-                     "(pip install jsbsim==1.3.3)\n")
+except ImportError as e:
+    sys.stderr.write("linearize_reference.py: the Python package `jsbsim` cannot be imported "
+                     "(%s); install it with: pip install jsbsim==1.3.3\n" % e)
     sys.exit(2)
 
 # Default level-flight cases: (name, altitude ft, true airspeed ft/s).
@@ -169,6 +172,9 @@ def load_copy(aircraft, tmp, edit_main=None, edit_fcs_file=None):
     system/autopilot/flight_control file it references, and load the copy with the package's
     engine directory. Returns (fdm, edits): edits lists what was changed."""
     pkg = pkg_dir()
+    if not os.path.exists(aircraft_xml(aircraft)):
+        raise RuntimeError("no aircraft %r in the jsbsim package (%s)"
+                           % (aircraft, os.path.join(pkg, "aircraft")))
     acdir = os.path.join(tmp, "aircraft", aircraft)
     if os.path.exists(acdir):
         shutil.rmtree(acdir)
@@ -284,7 +290,9 @@ def edit_fcs_file(root):
 # Trim
 
 
-def trim(fdm, alt_ft, vt_fps):
+def trim(fdm, alt_ft, vt_fps, props=()):
+    for name, value in props:
+        fdm[name] = value
     fdm["ic/h-sl-ft"] = alt_ft
     fdm["ic/vt-fps"] = vt_fps
     fdm["ic/gamma-deg"] = 0.0
@@ -349,6 +357,18 @@ def engine_info(fdm, aircraft, i):
     return d
 
 
+def aero_inputs(aircraft):
+    """fcs/, gear/ and propulsion/ properties that the <aerodynamics> section reads."""
+    root = ET.parse(aircraft_xml(aircraft)).getroot()
+    names = set()
+    for e in root.find("aerodynamics").iter():
+        if e.tag in ("property", "p", "independentVar") and e.text:
+            n = e.text.strip().lstrip("-")
+            if n.startswith(("fcs/", "gear/", "propulsion/")):
+                names.add(n)
+    return sorted(names)
+
+
 def trim_record(fdm, aircraft):
     mb = fdm.get_mass_balance()
     n_eng = fdm.get_propulsion().get_num_engines()
@@ -394,6 +414,7 @@ def trim_record(fdm, aircraft):
             pdot_rads2=get(fdm, "accelerations/pdot-rad_sec2"),
             qdot_rads2=get(fdm, "accelerations/qdot-rad_sec2"),
             rdot_rads2=get(fdm, "accelerations/rdot-rad_sec2")),
+        aero_inputs={n: get(fdm, n) for n in aero_inputs(aircraft)},
         fcs_nonzero=fcs,
     )
 
@@ -533,7 +554,15 @@ def modes(lin):
                           eigenvalues=[metrics(l) for l in w_lat],
                           named=name_lateral(w_lat, v_lat, LAT_STATES.index("Beta"),
                                              LAT_STATES.index("Phi")))
-    # Full A: each named sub-block root matched to the nearest unused full-A eigenvalue.
+    # Full A without the propeller Rpm states (their columns are ~1e-10: FGStateSpace's
+    # re-initialisation discards an rpm perturbation, so they decouple and only add a
+    # meaningless near-zero root that can mix with the altitude root).
+    keep = [i for i, n in enumerate(names) if not n.startswith("Rpm")]
+    if len(keep) < len(names):
+        out["full_including_rpm_eigenvalues"] = [metrics(l) for l in eig_sorted(A)[0]]
+    A = A[np.ix_(keep, keep)]
+    names = [names[i] for i in keep]
+    # Each named sub-block root matched to the nearest unused full-A eigenvalue.
     w, v = eig_sorted(A)
     used = set()
     named = {}
@@ -574,9 +603,9 @@ def modes(lin):
 # Diagnostics
 
 
-def variant(aircraft, alt, vt, tmp, edit_main, edit_file=None):
+def variant(aircraft, alt, vt, props, tmp, edit_main, edit_file=None):
     fdm, info = load_copy(aircraft, tmp, edit_main, edit_file)
-    trim(fdm, alt, vt)
+    trim(fdm, alt, vt, props)
     t = dict(alpha_rad=get(fdm, "aero/alpha-rad"),
              elevator_rad=get(fdm, "fcs/elevator-pos-rad"),
              throttle_cmd_norm=get(fdm, "fcs/throttle-cmd-norm[0]"))
@@ -598,13 +627,13 @@ def named_summary(lin):
             for g in ("longitudinal", "lateral") for k, v in m[g]["named"].items()}
 
 
-def diagnostics(aircraft, alt, vt, tmp, lin):
+def diagnostics(aircraft, alt, vt, props, tmp, lin):
     names = lin["state_names"]
     ia, iq = names.index("Alpha"), names.index("Q")
     out = {}
     res = {}
     for label, scale in (("no_adot", 0.0), ("adot_x20", ADOT_SCALE)):
-        _, info, t, l2 = variant(aircraft, alt, vt, tmp, edit_adot(scale))
+        _, info, t, l2 = variant(aircraft, alt, vt, props, tmp, edit_adot(scale))
         res[label] = l2
         out[label] = dict(edits=info, trim=t, A_diff=a_diff(lin, l2),
                           named_modes_re_im_wn_zeta=named_summary(l2))
@@ -637,7 +666,7 @@ def diagnostics(aircraft, alt, vt, tmp, lin):
                     "alpha-dot returned in the Alpha row); kq fitted at k=1",
         kq=kq, A20_Q_Alpha_observed=A20[iq, ia],
         A20_Q_Alpha_predicted=A0[iq, ia] + ADOT_SCALE * kq * A20[ia, ia])
-    _, info, t, l3 = variant(aircraft, alt, vt, tmp, edit_fcs_main, edit_fcs_file)
+    _, info, t, l3 = variant(aircraft, alt, vt, props, tmp, edit_fcs_main, edit_fcs_file)
     out["fcs_state_cut"] = dict(edits=info, trim=t, A_diff=a_diff(lin, l3),
                                 named_modes_re_im_wn_zeta=named_summary(l3))
     rpm = [j for j, n in enumerate(names) if n.startswith("Rpm")]
@@ -652,17 +681,18 @@ def diagnostics(aircraft, alt, vt, tmp, lin):
 # ----------------------------------------------------------------------------------------
 
 
-def run_case(name, alt, vt, diag, tmp):
+def run_case(name, alt, vt, props, diag, tmp):
     fdm, _ = load_copy(name, tmp)
     try:
-        trim(fdm, alt, vt)
+        trim(fdm, alt, vt, props)
     except Exception as e:  # jsbsim.TrimFailureError and friends
         raise RuntimeError("JSBSim FULL trim failed for %s at %g ft, %g ft/s: %s"
                            % (name, alt, vt, e))
     rec = dict(case=name, aircraft=name, xml=aircraft_xml(name),
                jsbsim_version=jsbsim.__version__,
                condition=dict(altitude_ft=alt, vt_fps=vt, gamma_deg=0.0, beta_deg=0.0,
-                              trim_mode="full (simulation/do_simple_trim = 1)"))
+                              trim_mode="full (simulation/do_simple_trim = 1)",
+                              set_properties={n: v for n, v in props}))
     rec["trim"] = trim_record(fdm, name)  # before FGLinearization (it leaves dt = 0)
     lin = linearize(fdm)
     lin["method"] = ("FGLinearization: 4th-order central differences, h = 1e-4 in each "
@@ -671,7 +701,7 @@ def run_case(name, alt, vt, diag, tmp):
     rec["linearization"] = lin
     rec["modes"] = modes(lin)
     if diag:
-        rec["diagnostics"] = diagnostics(name, alt, vt, tmp, lin)
+        rec["diagnostics"] = diagnostics(name, alt, vt, props, tmp, lin)
     return rec
 
 
@@ -699,12 +729,26 @@ def parse_case(s):
         raise argparse.ArgumentTypeError("--case wants NAME,ALT_FT,VT_FPS, got %r" % s)
 
 
+def parse_set(s):
+    name, eq, value = s.partition("=")
+    try:
+        if not eq or not name.strip():
+            raise ValueError
+        return (name.strip(), float(value))
+    except ValueError:
+        raise argparse.ArgumentTypeError("--set wants PROPERTY=NUMBER, got %r" % s)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default="-", help="JSON file to write ('-' = stdout)")
     ap.add_argument("--case", action="append", type=parse_case, default=[],
                     metavar="NAME,ALT_FT,VT_FPS", help="add a level-flight case")
     ap.add_argument("--no-defaults", action="store_true", help="only the --case cases")
+    ap.add_argument("--set", action="append", type=parse_set, default=[],
+                    metavar="PROPERTY=VALUE",
+                    help="set a property before run_ic in every case "
+                         "(e.g. gear/gear-cmd-norm=0: the 737 is otherwise trimmed gear down)")
     ap.add_argument("--diagnostics", action="store_true",
                     help="also linearise modified copies (alpha-dot off/x20, FCS cut)")
     ap.add_argument("--summary", action="store_true", help="print a summary to stderr")
@@ -722,7 +766,7 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             os.chdir(tmp)
             try:
-                out = [run_case(n, h, v, a.diagnostics, tmp) for n, h, v in cases]
+                out = [run_case(n, h, v, a.set, a.diagnostics, tmp) for n, h, v in cases]
             finally:
                 os.chdir(cwd)
     except RuntimeError as e:
@@ -735,7 +779,7 @@ def main():
     text = json.dumps(out, indent=1, allow_nan=False)
     if out_path:
         with open(out_path, "w") as f:
-            f.write(text)
+            f.write(text + "\n")
     else:
         sys.stdout.write(text + "\n")
     if a.summary:
