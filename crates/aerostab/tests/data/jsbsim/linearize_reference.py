@@ -126,6 +126,7 @@ STATE_PREFIXES = ("velocities/", "aero/alpha", "aero/beta", "attitude/", "accele
 FCS_SECTIONS = ("system", "autopilot", "flight_control")
 ZERO_PROP = "diagnostics/zero"
 ADOT_SCALE = 20.0
+EARTH_RATE = 7.292115e-5  # rad/s, FGInertial (WGS84)
 
 
 def pkg_dir():
@@ -407,6 +408,16 @@ def trim_record(fdm, aircraft):
         temperature_R=get(fdm, "atmosphere/T-R"),
         sound_speed_fps=get(fdm, "atmosphere/a-fps"),
         gravity_ftps2=get(fdm, "accelerations/gravity-ft_sec2"),
+        gravity_model=get(fdm, "simulation/gravity-model"),
+        latitude_gc_rad=get(fdm, "position/lat-gc-rad"),
+        longitude_rad=get(fdm, "position/long-gc-rad"),
+        radius_ft=get(fdm, "position/radius-to-vehicle-ft"),
+        # JSBSim integrates in the rotating Earth frame (FGInertial: 7.292115e-5 rad/s): the
+        # accelerations, hence A, contain the centrifugal term; at latitude 0 the effective
+        # gravity in A (e.g. -A[Vt, Theta] at gamma = 0) is gravity - omega^2 r.
+        earth_rate_rad_s=EARTH_RATE,
+        centrifugal_ftps2=EARTH_RATE ** 2 * get(fdm, "position/radius-to-vehicle-ft")
+        * math.cos(get(fdm, "position/lat-gc-rad")),
         residuals=dict(
             udot_ftps2=get(fdm, "accelerations/udot-ft_sec2"),
             vdot_ftps2=get(fdm, "accelerations/vdot-ft_sec2"),

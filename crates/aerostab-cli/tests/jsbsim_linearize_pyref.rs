@@ -1,0 +1,130 @@
+//! `aerostab linearize --model X.xml` (the JSBSim file evaluated directly: function trees at
+//! the trim's own Mach and q̄, with the α̇ and β̇ terms) against JSBSim's own linearisation
+//! (PyPI `jsbsim` 1.3.3: `FGLinearization` about its FULL trim, computed at test time by
+//! `crates/aerostab/tests/data/jsbsim/linearize_reference.py`; the aircraft XML is read from
+//! the installed package). Cases and tolerances (issue 11):
+//! - c172x at 4000 ft, 180 ft/s; 737 at 30000 ft, 750 ft/s;
+//! - short period of the [Vt, α, θ, q] block: ωn within 2 %, ζ within 0.02, both aircraft;
+//! - 737 phugoid: ωn within 3 %, ζ within 0.02;
+//! - c172x Dutch roll of the [β, p, r, φ] block: ωn within 3 %, ζ within 0.02; roll root
+//!   within 3 %.
+//!
+//! (The 737's Dutch roll is not compared: JSBSim's matrix includes the 737 file's yaw damper,
+//! which acts through its flight-control system; aerostab analyses the bare airframe.)
+//! Skips with a message when the package is missing, unless `AEROSTAB_REQUIRE_PYREF=1`.
+
+#[path = "support/cli.rs"]
+mod cli;
+#[path = "../../aerostab/tests/support/jsbsim_dir.rs"]
+mod jsbsim_dir;
+
+use serde_json::Value;
+use std::process::Command;
+
+fn reference() -> Vec<Value> {
+    let py = std::env::var("AEROSTAB_PYTHON").unwrap_or_else(|_| "python3".into());
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../aerostab/tests/data/jsbsim/linearize_reference.py"
+    );
+    let out = std::env::temp_dir().join(format!("aerostab_linref_{}.json", std::process::id()));
+    let o = Command::new(py)
+        .arg(script)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("runs python");
+    assert!(
+        o.status.success(),
+        "reference script failed:\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = std::fs::read_to_string(&out).expect("reference JSON");
+    let _ = std::fs::remove_file(&out);
+    serde_json::from_str(&text).expect("reference JSON parses")
+}
+
+/// (ωn, ζ) of a named mode of JSBSim's block `block` ("longitudinal" or "lateral").
+fn jsbsim_mode(case: &Value, block: &str, name: &str) -> (f64, f64) {
+    let m = &case["modes"][block]["named"][name];
+    (
+        m["wn"].as_f64().expect("wn"),
+        m["zeta"].as_f64().expect("zeta"),
+    )
+}
+
+/// (ωn, ζ) of a named mode of aerostab's `linearize --json`.
+fn ours(v: &Value, group: &str, name: &str) -> (f64, f64) {
+    let modes = v["modes"][group]["modes"].as_array().expect("modes");
+    let m = modes
+        .iter()
+        .find(|m| m["name"] == name)
+        .unwrap_or_else(|| panic!("no {name} among {modes:?}"));
+    match m.get("wn") {
+        Some(wn) => (wn.as_f64().unwrap(), m["zeta"].as_f64().unwrap()),
+        None => {
+            let re = m["eigenvalues"][0][0].as_f64().unwrap();
+            (re.abs(), 1.0)
+        }
+    }
+}
+
+#[test]
+fn linearize_matches_jsbsim_fglinearization() {
+    let Some(dir) = jsbsim_dir::aircraft_dir("jsbsim_linearize_pyref") else {
+        return;
+    };
+    let refs = reference();
+    let mut failures = Vec::new();
+    for case in &refs {
+        let name = case["aircraft"].as_str().unwrap();
+        let c = &case["condition"];
+        let (alt, vt) = (
+            c["altitude_ft"].as_f64().unwrap(),
+            c["vt_fps"].as_f64().unwrap(),
+        );
+        let xml = dir.join(name).join(format!("{name}.xml"));
+        let (ok, out, err) = cli::run(&[
+            "linearize",
+            "--model",
+            xml.to_str().unwrap(),
+            "--speed",
+            &vt.to_string(),
+            "--altitude",
+            &alt.to_string(),
+            "--units",
+            "imperial",
+            "--json",
+        ]);
+        assert!(ok, "{name}: {err}");
+        assert!(
+            !err.contains("sampled"),
+            "{name}: direct evaluation, no sampling: {err}"
+        );
+        let v: Value = serde_json::from_str(&out).expect("JSON");
+        let mut checks = vec![("longitudinal", "short_period", 0.02, 0.02)];
+        if name == "737" {
+            checks.push(("longitudinal", "phugoid", 0.03, 0.02));
+        }
+        if name == "c172x" {
+            checks.push(("lateral", "dutch_roll", 0.03, 0.02));
+            checks.push(("lateral", "roll", 0.03, f64::NAN));
+        }
+        for (block, mode, wn_tol, zeta_tol) in checks {
+            let (wn_j, z_j) = jsbsim_mode(case, block, mode);
+            let (wn, z) = ours(&v, block, mode);
+            let dwn = (wn - wn_j) / wn_j;
+            eprintln!(
+                "{name} {mode}: wn {wn:.5} vs JSBSim {wn_j:.5} ({:+.2} %, tol {:.0} %), zeta {z:.4} vs {z_j:.4} (tol {zeta_tol})",
+                100.0 * dwn,
+                100.0 * wn_tol
+            );
+            if dwn.abs() > wn_tol || (zeta_tol.is_finite() && (z - z_j).abs() > zeta_tol) {
+                failures.push(format!(
+                    "{name} {mode}: wn {wn} vs {wn_j}, zeta {z} vs {z_j}"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "outside tolerance: {failures:?}");
+}
