@@ -20,6 +20,7 @@
 pub mod adapter;
 pub mod aero;
 mod compile;
+pub mod engine;
 pub mod export;
 pub mod expr;
 pub mod mass_balance;
