@@ -37,7 +37,7 @@ use super::expr::{Env, Node};
 use super::properties::{Var, N_VARS};
 use super::xml::Ctx;
 use crate::error::{Error, Result};
-use crate::units::M_PER_FT;
+use crate::units::{M_PER_FT, PA_PER_PSF};
 use roxmltree::Node as X;
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -483,19 +483,24 @@ pub const R_AIR: f64 = 8.31432 / 0.028_964_5;
 pub const GAMMA_AIR: f64 = 1.4;
 /// Earth radius JSBSim's standard atmosphere uses for geopotential altitude, m.
 const EARTH_RADIUS: f64 = 6_356_766.0;
-/// U.S. Standard Atmosphere 1976 layers: base geopotential altitude (m), base temperature (K)
-/// (FGStandardAtmosphere's StdAtmosTemperatureTable).
-const LAYERS: [(f64, f64); 9] = [
-    (0.0, 288.15),
-    (11_000.0, 216.65),
-    (20_000.0, 216.65),
-    (32_000.0, 228.65),
-    (47_000.0, 270.65),
-    (51_000.0, 270.65),
-    (71_000.0, 214.65),
-    (84_852.0, 186.946),
-    (91_000.0, 186.946),
+/// U.S. Standard Atmosphere 1976 layers as JSBSim tabulates them (FGStandardAtmosphere's
+/// StdAtmosTemperatureTable): base geopotential altitude (ft), base temperature (°R).
+const LAYERS_FT_R: [(f64, f64); 9] = [
+    (0.0, 518.67),
+    (36_089.2388, 389.97),
+    (65_616.7979, 389.97),
+    (104_986.8766, 411.57),
+    (154_199.4751, 487.17),
+    (167_322.8346, 487.17),
+    (232_939.6325, 386.37),
+    (278_385.8268, 336.5028),
+    (298_556.4304, 336.5028),
 ];
+/// JSBSim's standard sea-level pressure, 2116.228 psf (FGAtmosphere::StdDaySLpressure, i.e.
+/// 101325 Pa divided by its psftopa = 47.88), in Pa: 5.4e-6 above 101325 Pa.
+pub const SL_PRESSURE: f64 = 2116.228 * PA_PER_PSF;
+/// JSBSim's sea-level temperature, K.
+const SL_TEMPERATURE: f64 = 518.67 / 1.8;
 
 /// Density altitude (geometric, m) of density `rho` (kg/m³) in the U.S. Standard Atmosphere
 /// 1976, as FGStandardAtmosphere::CalculateDensityAltitude computes JSBSim's
@@ -503,16 +508,20 @@ const LAYERS: [(f64, f64); 9] = [
 /// in the layer holding `rho`, converted to geometric altitude h = H·R/(R − H).
 pub fn density_altitude(rho: f64) -> f64 {
     let g0 = crate::units::G0;
-    let n = LAYERS.len();
-    // Density at each layer base.
-    let mut p = 101_325.0;
+    let layer = |b: usize| {
+        let (h, t) = LAYERS_FT_R[b];
+        (h * M_PER_FT, t / 1.8)
+    };
+    let n = LAYERS_FT_R.len();
+    // Density at each layer base (FGStandardAtmosphere::CalculateStdDensityBreakpoints).
+    let mut p = SL_PRESSURE;
     let mut rho_b = [0.0; 9];
     let mut lapse = [0.0; 8];
     for b in 0..n {
-        let (h, t) = LAYERS[b];
+        let (h, t) = layer(b);
         rho_b[b] = p / (R_AIR * t);
         if b + 1 < n {
-            let (h1, t1) = LAYERS[b + 1];
+            let (h1, t1) = layer(b + 1);
             let l = (t1 - t) / (h1 - h);
             lapse[b] = l;
             p *= if l != 0.0 {
@@ -526,7 +535,7 @@ pub fn density_altitude(rho: f64) -> f64 {
     while b < n - 2 && rho < rho_b[b + 1] {
         b += 1;
     }
-    let (hb, tb) = LAYERS[b];
+    let (hb, tb) = layer(b);
     let l = lapse[b];
     let h = if l != 0.0 {
         let e = -1.0 / (1.0 + g0 / (R_AIR * l));
@@ -562,9 +571,9 @@ pub fn sound_speed(t: f64) -> f64 {
 }
 
 /// Standard sea-level density JSBSim divides by for its density ratio, kg/m³
-/// (101325 Pa / (R · 288.15 K)).
+/// (2116.228 psf / (R · 518.67 °R)).
 pub(crate) fn sl_density() -> f64 {
-    101_325.0 / (R_AIR * 288.15)
+    SL_PRESSURE / (R_AIR * SL_TEMPERATURE)
 }
 
 // ---------------------------------------------------------------------------------------

@@ -32,7 +32,7 @@ use crate::error::{Error, Result};
 use crate::jsbsim::table::Table2;
 use crate::jsbsim::units::to_si;
 use crate::jsbsim::xml::{Ctx, Quantity};
-use crate::units::{M_PER_FT, N_PER_LBF};
+use crate::units::{M_PER_FT, N_PER_LBF, PA_PER_PSF};
 use roxmltree::Node as X;
 use std::path::PathBuf;
 
@@ -44,6 +44,10 @@ const PA_PER_INHG: f64 = 3386.38;
 const STANDARD_PRESSURE: f64 = 101_320.73;
 /// FGPiston's gas constant of air, J/(kg·K).
 const R_AIR_PISTON: f64 = 287.3;
+/// JSBSim's psf → Pa (FGJSBBase::psftopa = 47.88; the exact factor is 47.880259). FGPiston
+/// works in these pascals: the ambient pressure is re-expressed in them so that FGPiston's
+/// constants (101325, 101320.73 Pa, 3386.38 Pa/inHg) meet the same numbers as in JSBSim.
+const JSBSIM_PA_PER_PA: f64 = 47.88 / PA_PER_PSF;
 /// m³ per in³ (FGJSBBase::in3tom3).
 const M3_PER_IN3: f64 = 0.0254 * 0.0254 * 0.0254;
 
@@ -233,7 +237,12 @@ impl Piston {
 
     /// Steady manifold pressure (Pa) at `input` and engine rpm `rpm` (doMAP, lag settled).
     pub fn manifold_pressure(&self, input: &EngineInput, rpm: f64) -> f64 {
-        let p = input.pressure;
+        self.map_jsbsim(input, rpm) / JSBSIM_PA_PER_PA
+    }
+
+    /// Manifold pressure in JSBSim's pascals (see [`JSBSIM_PA_PER_PA`]).
+    fn map_jsbsim(&self, input: &EngineInput, rpm: f64) -> f64 {
+        let p = input.pressure * JSBSIM_PA_PER_PA;
         let p_ram = (pitot_total_pressure(input.mach, p) - p) * self.ram_air_factor + p;
         let mps = rpm * (self.stroke / 0.0254) / 360.0;
         let zt = (1.0 - input.throttle).powi(2) * self.z_throttle;
@@ -248,9 +257,9 @@ impl Piston {
     /// Shaft power (W) at `input` and engine rpm `rpm`; the equations are in the module
     /// documentation. Allocation-free.
     pub fn power(&self, input: &EngineInput, rpm: f64) -> f64 {
-        let p = input.pressure;
+        let p = input.pressure * JSBSIM_PA_PER_PA;
         let t = input.temperature;
-        let map = self.manifold_pressure(input, rpm);
+        let map = self.map_jsbsim(input, rpm);
         let mps_fps = rpm * (self.stroke / 0.0254) / 360.0;
         let pmep = (map - p) * self.volumetric_efficiency;
         // doAirFlow.
