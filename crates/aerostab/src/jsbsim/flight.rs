@@ -26,6 +26,11 @@ use std::path::Path;
 /// How thrust is produced.
 #[derive(Debug, Clone)]
 pub enum Propulsion {
+    /// The file's engines evaluated by [`super::engine`]: one throttle control per engine
+    /// (`fcs/throttle-pos-norm[i]`, 0…1), a mixture control per piston engine
+    /// (`fcs/mixture-pos-norm[i]`, default 1), and each engine's held state (propeller rpm,
+    /// turbine N2).
+    Engines(super::engine::Powerplant),
     /// No engine model: the total thrust (N) is a control, shared equally by the thrust lines.
     Notional {
         /// Upper limit of the thrust control, N (a multiple of the weight, not engine data).
@@ -63,10 +68,115 @@ fn role_of(name: &str, have_aileron: bool) -> ControlRole {
 }
 
 impl JsbsimAircraft {
-    /// Reads the JSBSim file `path` and builds the model with a notional engine.
+    /// Reads the JSBSim file `path` and its engine and thruster files; when an engine cannot
+    /// be evaluated (a type aerostab does not model, a missing file), falls back to the
+    /// notional engine of [`JsbsimAircraft::new`] and says why in the validity notes.
     pub fn load(path: impl AsRef<Path>) -> Result<JsbsimAircraft> {
-        let model = JsbsimModel::load(path.as_ref())?;
-        JsbsimAircraft::new(model)
+        let path = path.as_ref();
+        let model = JsbsimModel::load(path)?;
+        let plant = if model.thrust_lines.is_empty() {
+            Err(Error::invalid("propulsion", "no engines"))
+        } else {
+            super::engine::load_powerplant(path)
+        };
+        match plant {
+            Ok(p) if p.engines.len() == model.thrust_lines.len() => {
+                JsbsimAircraft::with_engines(model, p)
+            }
+            Ok(p) => {
+                let why = format!(
+                    "{} engine models for {} thrust lines",
+                    p.engines.len(),
+                    model.thrust_lines.len()
+                );
+                let mut m = JsbsimAircraft::new(model)?;
+                m.notes.push(why);
+                Ok(m)
+            }
+            Err(e) => {
+                let mut m = JsbsimAircraft::new(model)?;
+                m.notes.push(format!("engine models not evaluated: {e}"));
+                Ok(m)
+            }
+        }
+    }
+
+    /// The model with its engines evaluated (see [`Propulsion::Engines`]).
+    pub fn with_engines(
+        model: JsbsimModel,
+        plant: super::engine::Powerplant,
+    ) -> Result<JsbsimAircraft> {
+        use super::engine::Engine;
+        let mut m = JsbsimAircraft::new(model)?;
+        m.controls.truncate(m.n_aero);
+        m.held.clear();
+        for (i, e) in plant.engines.iter().enumerate() {
+            m.controls.push(ControlInput {
+                name: format!("fcs/throttle-pos-norm[{i}]"),
+                unit: "1".into(),
+                min: 0.0,
+                max: 1.0,
+                default: 0.5,
+                role: ControlRole::Throttle,
+            });
+            let h = e.held_state();
+            m.held.push(HeldState {
+                name: format!("propulsion/engine[{i}]/{}", h.name),
+                unit: h.unit.into(),
+                min: h.min,
+                max: h.max,
+            });
+        }
+        for (i, e) in plant.engines.iter().enumerate() {
+            if matches!(e, Engine::Piston { .. }) {
+                m.controls.push(ControlInput {
+                    name: format!("fcs/mixture-pos-norm[{i}]"),
+                    unit: "1".into(),
+                    min: 0.0,
+                    max: 1.0,
+                    default: 1.0,
+                    role: ControlRole::Other,
+                });
+            }
+        }
+        if m.held.len() > MAX_HELD {
+            return Err(Error::invalid(
+                "propulsion",
+                format!("{} engines; at most {MAX_HELD} are supported", m.held.len()),
+            ));
+        }
+        m.notes = vec![format!(
+            "engines evaluated from their JSBSim files ({} engine(s)); propeller gyroscopic and P-factor moments not modelled",
+            plant.engines.len()
+        )];
+        m.propulsion = Propulsion::Engines(plant);
+        Ok(m)
+    }
+
+    /// The operating point engine `i` sees at condition `c` with throttle `throttle` and
+    /// mixture `mixture`: ambient air, Mach, and the inflow along its thrust line.
+    fn engine_input(
+        &self,
+        i: usize,
+        c: &FlightCondition,
+        throttle: f64,
+        mixture: f64,
+    ) -> super::engine::EngineInput {
+        let v = c.airspeed;
+        let (sa, ca) = c.alpha.sin_cos();
+        let (sb, cb) = c.beta.sin_cos();
+        let vel = [v * ca * cb, v * sb, v * sa * cb];
+        let d = self.lines.get(i).map(|l| l.1).unwrap_or([1.0, 0.0, 0.0]);
+        super::engine::EngineInput {
+            pressure: c.air.pressure,
+            temperature: c.air.temperature,
+            density: c.air.density,
+            mach: c.mach,
+            airspeed: vel[0] * d[0] + vel[1] * d[1] + vel[2] * d[2],
+            altitude: c.air.altitude,
+            throttle,
+            mixture,
+        }
     }
 
     /// Wraps a model read from XML (notional engine).
@@ -86,12 +196,19 @@ impl JsbsimAircraft {
             } else {
                 ("", f64::MIN, f64::MAX)
             };
+            // JSBSim starts with the landing gear down (FGLGear: gear/gear-pos-norm = 1), and its
+            // trims and linearisations keep it there unless told otherwise.
+            let default = if i.name == "gear/gear-pos-norm" {
+                1.0
+            } else {
+                i.default
+            };
             controls.push(ControlInput {
                 name: i.name.clone(),
                 unit: unit.into(),
                 min,
                 max,
-                default: i.default,
+                default,
                 role,
             });
         }
@@ -129,19 +246,63 @@ impl JsbsimAircraft {
         })
     }
 
-    /// Thrust of each engine (N) for the propulsion controls `u` and held states, with the
-    /// held states' rates.
+    /// Adds the thrust (and propeller reaction torque) of every engine to `force` and
+    /// `moment` for the propulsion controls `u` and held states `held`; writes the held
+    /// states' rates; returns the total thrust (N).
     #[inline]
-    fn thrust(
+    fn add_thrust(
         &self,
         u: &[f64],
-        _held: &[f64],
-        _c: &FlightCondition,
+        held: &[f64],
+        c: &FlightCondition,
+        force: &mut [f64; 3],
+        moment: &mut [f64; 3],
         rates: &mut [f64; MAX_HELD],
-    ) -> (f64, bool) {
-        let _ = rates;
-        match self.propulsion {
-            Propulsion::Notional { .. } => (u.first().copied().unwrap_or(0.0), false),
+    ) -> f64 {
+        let mut apply = |line: &([f64; 3], [f64; 3]), t: f64, torque: f64| {
+            let (r, d) = line;
+            let f = [t * d[0], t * d[1], t * d[2]];
+            for k in 0..3 {
+                force[k] += f[k];
+                moment[k] += torque * d[k];
+            }
+            moment[0] += r[1] * f[2] - r[2] * f[1];
+            moment[1] += r[2] * f[0] - r[0] * f[2];
+            moment[2] += r[0] * f[1] - r[1] * f[0];
+        };
+        match &self.propulsion {
+            Propulsion::Notional { .. } => {
+                let total = u.first().copied().unwrap_or(0.0);
+                let n = self.lines.len().max(1) as f64;
+                for line in &self.lines {
+                    apply(line, total / n, 0.0);
+                }
+                total
+            }
+            Propulsion::Engines(plant) => {
+                let ne = plant.engines.len();
+                let mut total = 0.0;
+                let mut mix = ne;
+                for (i, e) in plant.engines.iter().enumerate() {
+                    let mixture = if matches!(e, super::engine::Engine::Piston { .. }) {
+                        let m = u.get(mix).copied().unwrap_or(1.0);
+                        mix += 1;
+                        m
+                    } else {
+                        1.0
+                    };
+                    let inp = self.engine_input(i, c, u.get(i).copied().unwrap_or(0.0), mixture);
+                    let out = e.output(&inp, held.get(i).copied().unwrap_or(0.0));
+                    if let Some(line) = self.lines.get(i) {
+                        apply(line, out.thrust, out.torque);
+                    }
+                    if i < MAX_HELD {
+                        rates[i] = out.held_rate;
+                    }
+                    total += out.thrust;
+                }
+                total
+            }
         }
     }
 }
@@ -191,6 +352,18 @@ impl FlightModel for JsbsimAircraft {
     fn held_states(&self) -> &[HeldState] {
         &self.held
     }
+    fn steady_held(&self, c: &FlightCondition, controls: &[f64]) -> [f64; MAX_HELD] {
+        let mut h = [0.0; MAX_HELD];
+        if let Propulsion::Engines(plant) = &self.propulsion {
+            let u = controls.get(self.n_aero..).unwrap_or(&[]);
+            for (i, e) in plant.engines.iter().enumerate().take(MAX_HELD) {
+                let inp = self.engine_input(i, c, u.get(i).copied().unwrap_or(0.5), 1.0);
+                let s = e.held_state();
+                h[i] = e.steady_held(&inp).unwrap_or(0.5 * (s.min + s.max));
+            }
+        }
+        h
+    }
     fn validity(&self) -> Validity {
         Validity {
             alpha: (-90f64.to_radians(), 90f64.to_radians()),
@@ -231,20 +404,17 @@ impl FlightModel for JsbsimAircraft {
         };
         let aero = self.model.aero.evaluate(&s, &controls[..self.n_aero])?;
         let mut held_rates = [0.0; MAX_HELD];
-        let (total, out) = self.thrust(&controls[self.n_aero..], held, c, &mut held_rates);
         let mut force = aero.force;
         let mut moment = aero.moment;
-        let n = self.lines.len().max(1) as f64;
-        for (r, d) in &self.lines {
-            let t = total / n;
-            let f = [t * d[0], t * d[1], t * d[2]];
-            for k in 0..3 {
-                force[k] += f[k];
-            }
-            moment[0] += r[1] * f[2] - r[2] * f[1];
-            moment[1] += r[2] * f[0] - r[0] * f[2];
-            moment[2] += r[0] * f[1] - r[1] * f[0];
-        }
+        let total = self.add_thrust(
+            &controls[self.n_aero..],
+            held,
+            c,
+            &mut force,
+            &mut moment,
+            &mut held_rates,
+        );
+        let out = false;
         Ok(ForcesMoments {
             force,
             moment,

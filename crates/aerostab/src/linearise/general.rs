@@ -2,7 +2,7 @@
 //! rigid-body states plus the model's held states, python-control's `linearize` /
 //! JSBSim's `FGLinearization` form ẋ = A x + B u, y = C x + D u) and paper 000's 8-state
 //! stability model x = [V, α, q, θ, β, r, p, φ] (eq. 14) with the density frozen at the
-//! trim altitude and the held states (engine spool, rpm) frozen at trim.
+//! trim altitude and the held states (engine spool, rpm) quasi-steady.
 //!
 //! A = ∂f/∂x, B = ∂f/∂u by central differences of [`crate::dynamics::state_rates`], which
 //! solves the α̇, β̇ dependence of the forces, so A is the explicit matrix of paper 000's
@@ -104,12 +104,32 @@ struct Eval<'a, M: FlightModel + ?Sized> {
     nh: usize,
     air: Option<AirData>,
     out: bool,
+    /// Re-settle the held states at every perturbed point (quasi-steady engine).
+    settle: bool,
 }
 
 impl<M: FlightModel + ?Sized> Eval<'_, M> {
     /// Rates of [rigid(12), held(nh)].
     fn rates(&mut self, x: &RigidState, u: &[f64], h: &[f64]) -> Result<Vec<f64>> {
-        let r = dynamics::state_rates(self.model, x, u, &h[..self.nh], self.air.as_ref())?;
+        let mut held = [0.0; MAX_HELD];
+        held[..self.nh].copy_from_slice(&h[..self.nh]);
+        if self.settle && self.nh > 0 {
+            let air = match self.air {
+                Some(a) => a,
+                None => self.model.air(x[ix::ALT])?,
+            };
+            let mut c = crate::flight_model::FlightCondition::steady(
+                air,
+                x[ix::V],
+                x[ix::ALPHA],
+                x[ix::BETA],
+            );
+            c.p = x[ix::P];
+            c.q = x[ix::Q];
+            c.r = x[ix::R];
+            held = self.model.steady_held(&c, u);
+        }
+        let r = dynamics::state_rates(self.model, x, u, &held[..self.nh], self.air.as_ref())?;
         self.out |= r.forces.out_of_data;
         let mut v: Vec<f64> = r.rigid.iter().copied().collect();
         v.extend_from_slice(&r.held[..self.nh]);
@@ -134,6 +154,7 @@ pub fn linearise_full<M: FlightModel + ?Sized>(
         nh,
         air: None,
         out: false,
+        settle: false,
     };
     let nu = u0.len();
     let mut a = DMatrix::zeros(n, n);
@@ -189,7 +210,10 @@ pub fn linearise_full<M: FlightModel + ?Sized>(
 }
 
 /// Paper 000's 8-state model about `trim`: x = [`STABILITY_STATES`], density frozen at the
-/// trim, held states frozen at trim, inputs the model's controls.
+/// trim, inputs the model's controls. The held states are quasi-steady: re-settled at
+/// every perturbed point ([`FlightModel::steady_held`]), as JSBSim's `FGLinearization`
+/// re-converges engine rpm and spool at each point (for the tabulated F-16, power at
+/// gearing(throttle): paper 000's frozen engine).
 pub fn linearise_stability<M: FlightModel + ?Sized>(
     model: &M,
     trim: &ModelTrim,
@@ -204,6 +228,7 @@ pub fn linearise_stability<M: FlightModel + ?Sized>(
         nh,
         air: Some(trim.air),
         out: false,
+        settle: true,
     };
     let nu = u0.len();
     let mut a = DMatrix::zeros(8, 8);

@@ -4,9 +4,10 @@
 //! JSBSim's `FGTrim` "full" mode.
 //!
 //! Unknowns: the throttle (every [`ControlRole::Throttle`] input set to one value), elevator,
-//! α, aileron, rudder, β (or φ when β is held), and every held state of the model (engine
-//! spool, propeller rpm). Residual: the six accelerations [V̇/V, α̇, β̇, ṗ, q̇, ṙ] of
-//! [`crate::dynamics`] and each held state's rate over its range. φ and θ follow from the S&L
+//! α, aileron, rudder, β (or φ when β is held); every held state of the model (engine
+//! spool, propeller rpm) sits at the model's own steady value for the condition and controls
+//! ([`FlightModel::steady_held`]). Residual: the six accelerations [V̇/V, α̇, β̇, ṗ, q̇, ṙ] of
+//! [`crate::dynamics`]; a trim is reported only when these and the held states' rates vanish. φ and θ follow from the S&L
 //! turn-coordination (eq. 3.6-5) and rate-of-climb (eq. 3.6-3) constraints, the body rates
 //! from the turn rate (or the pull-up rate). Solver: Levenberg–Marquardt with central
 //! differences, unknowns projected onto their limits; a solution pinned at a limit with a
@@ -114,7 +115,6 @@ enum Unknown {
     Control(usize, Surface),
     Alpha,
     BetaOrPhi,
-    Held(usize),
 }
 
 struct Problem<'a, M: FlightModel + ?Sized> {
@@ -147,7 +147,6 @@ impl<M: FlightModel + ?Sized> Problem<'_, M> {
                 Unknown::Control(i, _) => u[i] = z[k],
                 Unknown::Alpha => alpha = z[k],
                 Unknown::BetaOrPhi => bp = z[k],
-                Unknown::Held(i) => held[i] = z[k],
             }
         }
         let (beta, phi) = match s.beta {
@@ -185,6 +184,18 @@ impl<M: FlightModel + ?Sized> Problem<'_, M> {
         x[ix::Q] = q;
         x[ix::R] = r;
         x[ix::ALT] = s.altitude;
+        // Held states (engine spool, rpm) at their steady values for this condition and
+        // these controls: the model's own steady solution, not extra unknowns (their rate
+        // laws have kinks at the steady point, e.g. different spool-up and spool-down rates).
+        if !self.model.held_states().is_empty() {
+            let mut cond =
+                crate::flight_model::FlightCondition::steady(self.air, s.speed, alpha, beta);
+            cond.p = p;
+            cond.q = q;
+            cond.r = r;
+            let h = self.model.steady_held(&cond, &u);
+            held = h;
+        }
         (x, u, held)
     }
 
@@ -318,12 +329,6 @@ pub fn trim_model<M: FlightModel + ?Sized>(
     lo.push(-1.5);
     hi.push(1.5);
     rows.push(2);
-    for (k, h) in model.held_states().iter().enumerate().take(MAX_HELD) {
-        unknowns.push(Unknown::Held(k));
-        lo.push(h.min);
-        hi.push(h.max);
-        rows.push(6 + k);
-    }
     let pb = Problem {
         model,
         spec,
@@ -358,7 +363,6 @@ pub fn trim_model<M: FlightModel + ?Sized>(
                             w.state[ix::BETA]
                         }
                     }
-                    Unknown::Held(k) => w.held[k],
                 })
                 .collect::<Vec<f64>>()
         }
@@ -465,6 +469,14 @@ pub fn trim_model<M: FlightModel + ?Sized>(
             rt.rigid[ix::R],
         ]
         .iter()
+        .chain(
+            rt.held[..nh]
+                .iter()
+                .zip(model.held_states())
+                .map(|(r, h)| r / (h.max - h.min).abs().max(1e-9))
+                .collect::<Vec<f64>>()
+                .iter(),
+        )
         .fold(0.0f64, |a, b| a.max(b.abs())),
         Err(_) => f64::NAN,
     };
@@ -565,7 +577,6 @@ fn initial_guess<M: FlightModel + ?Sized>(pb: &Problem<'_, M>) -> Vec<f64> {
         .map(|(k, w)| match *w {
             Unknown::Throttle => 0.5 * (pb.lo[k] + pb.hi[k]),
             Unknown::Alpha => alpha,
-            Unknown::Held(i) => held[i],
             Unknown::Control(i, _) => pb.base_controls[i],
             Unknown::BetaOrPhi => 0.0,
         })

@@ -161,9 +161,7 @@ impl Engine {
         check_input(input)?;
         match self {
             Engine::Turbine(t) => Ok(t.steady_n2(input)),
-            Engine::Piston { engine, propeller } => {
-                piston::steady_rpm(engine, propeller, input)
-            }
+            Engine::Piston { engine, propeller } => piston::steady_rpm(engine, propeller, input),
         }
     }
 }
@@ -358,7 +356,10 @@ fn with_definition<T>(
             return Err(c.err(
                 root,
                 root.tag_name().name(),
-                format!("expected one of <{}> as the root element", tags.join(">, <")),
+                format!(
+                    "expected one of <{}> as the root element",
+                    tags.join(">, <")
+                ),
             ));
         }
         f(&c, root)

@@ -304,6 +304,16 @@ def trim(fdm, alt_ft, vt_fps, props=()):
     fdm["simulation/do_simple_trim"] = 1  # FGTrim tFull
 
 
+def engine_file(aircraft, name):
+    """Engine/thruster XML as JSBSim finds it: the aircraft's Engines/ dir, then engine/."""
+    fn = name if name.endswith(".xml") else name + ".xml"
+    for d in (os.path.join(pkg_dir(), "aircraft", aircraft, "Engines"),
+              os.path.join(pkg_dir(), "engine")):
+        if os.path.exists(os.path.join(d, fn)):
+            return os.path.join(d, fn)
+    return None
+
+
 def engine_info(fdm, aircraft, i):
     root = ET.parse(aircraft_xml(aircraft)).getroot()
     engines = root.find("propulsion").findall("engine")
@@ -321,13 +331,11 @@ def engine_info(fdm, aircraft, i):
     tfile = tel.get("file") if tel is not None else None
     d["engine_file"] = efile
     d["thruster_file"] = tfile
-    eroot = ET.parse(os.path.join(pkg_dir(), "engine", efile + ".xml")).getroot()
+    epath = engine_file(aircraft, efile)
+    eroot = ET.parse(epath).getroot() if epath else ET.Element("unknown")
     d["engine_type"] = eroot.tag
-    troot = None
-    if tfile:
-        tpath = os.path.join(pkg_dir(), "engine", tfile + ".xml")
-        if os.path.exists(tpath):
-            troot = ET.parse(tpath).getroot()
+    tpath = engine_file(aircraft, tfile) if tfile else None
+    troot = ET.parse(tpath).getroot() if tpath else None
     d["thruster_type"] = troot.tag if troot is not None else tfile
     if troot is not None and troot.tag == "propeller":
         dia = troot.find("diameter")
