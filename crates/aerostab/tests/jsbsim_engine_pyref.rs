@@ -113,7 +113,10 @@ fn check_density_altitude(s: &Value) {
     let a = &s["atmos"];
     let h = density_altitude(f(&a["atmosphere/rho-slugs_ft3"]) * KGM3_PER_SLUGFT3) / M_PER_FT;
     let hj = f(&a["atmosphere/density-altitude"]);
-    assert!((h - hj).abs() < 0.01, "density altitude {h} ft vs JSBSim {hj} ft");
+    assert!(
+        (h - hj).abs() < 0.01,
+        "density altitude {h} ft vs JSBSim {hj} ft"
+    );
 }
 
 #[test]

@@ -99,6 +99,9 @@ pub struct HeldState {
 }
 
 /// One engine + thruster of a JSBSim model, evaluated at steady or held conditions.
+// The variants hold their models by value (the API's shape); a powerplant holds a few, built
+// once, so the size difference does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, serde::Serialize)]
 pub enum Engine {
     /// `<turbine_engine>` with a `<direct>` thruster (FGTurbine + FGThruster).
@@ -161,9 +164,7 @@ impl Engine {
         check_input(input)?;
         match self {
             Engine::Turbine(t) => Ok(t.steady_n2(input)),
-            Engine::Piston { engine, propeller } => {
-                piston::steady_rpm(engine, propeller, input)
-            }
+            Engine::Piston { engine, propeller } => piston::steady_rpm(engine, propeller, input),
         }
     }
 }
@@ -258,7 +259,9 @@ pub fn load_powerplant_with(aircraft_xml: &Path, engine_dir: &Path) -> Result<Po
         let thruster = with_definition(&ctx, thruster_el, &dirs, THRUSTER_TAGS, |c, d| {
             Ok(match d.tag_name().name() {
                 "direct" => ThrusterDef::Direct,
-                "propeller" => ThrusterDef::Propeller(Propeller::read(c, d, &ctx, thruster_el)?),
+                "propeller" => {
+                    ThrusterDef::Propeller(Box::new(Propeller::read(c, d, &ctx, thruster_el)?))
+                }
                 other => {
                     return Err(c.err(
                         d,
@@ -272,7 +275,7 @@ pub fn load_powerplant_with(aircraft_xml: &Path, engine_dir: &Path) -> Result<Po
             (EngineDef::Turbine(t), ThrusterDef::Direct) => Engine::Turbine(t),
             (EngineDef::Piston(p), ThrusterDef::Propeller(pr)) => Engine::Piston {
                 engine: p,
-                propeller: pr,
+                propeller: *pr,
             },
             (EngineDef::Turbine(_), _) => {
                 return Err(ctx.err(
@@ -300,7 +303,7 @@ enum EngineDef {
 
 enum ThrusterDef {
     Direct,
-    Propeller(Propeller),
+    Propeller(Box<Propeller>),
 }
 
 const ENGINE_TAGS: &[&str] = &[
@@ -358,7 +361,10 @@ fn with_definition<T>(
             return Err(c.err(
                 root,
                 root.tag_name().name(),
-                format!("expected one of <{}> as the root element", tags.join(">, <")),
+                format!(
+                    "expected one of <{}> as the root element",
+                    tags.join(">, <")
+                ),
             ));
         }
         f(&c, root)
@@ -487,14 +493,14 @@ const EARTH_RADIUS: f64 = 6_356_766.0;
 /// StdAtmosTemperatureTable): base geopotential altitude (ft), base temperature (°R).
 const LAYERS_FT_R: [(f64, f64); 9] = [
     (0.0, 518.67),
-    (36_089.2388, 389.97),
-    (65_616.7979, 389.97),
-    (104_986.8766, 411.57),
-    (154_199.4751, 487.17),
-    (167_322.8346, 487.17),
-    (232_939.6325, 386.37),
-    (278_385.8268, 336.5028),
-    (298_556.4304, 336.5028),
+    (36089.2388, 389.97),
+    (65616.7979, 389.97),
+    (104986.8766, 411.57),
+    (154199.4751, 487.17),
+    (167322.8346, 487.17),
+    (232939.6325, 386.37),
+    (278385.8268, 336.5028),
+    (298556.4304, 336.5028),
 ];
 /// JSBSim's standard sea-level pressure, 2116.228 psf (FGAtmosphere::StdDaySLpressure, i.e.
 /// 101325 Pa divided by its psftopa = 47.88), in Pa: 5.4e-6 above 101325 Pa.
@@ -640,23 +646,4 @@ pub(crate) fn internal_table(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn density_altitude_inverts_the_standard_atmosphere() {
-        // ISA sea level and 11 km tropopause.
-        assert!(density_altitude(sl_density()).abs() < 1e-6);
-        let rho11 = 0.36391; // kg/m3 at 11 km geopotential (ISA tables)
-        let h = density_altitude(rho11);
-        let h11 = 11_000.0 * EARTH_RADIUS / (EARTH_RADIUS - 11_000.0);
-        assert!((h - h11).abs() < 5.0, "{h} vs {h11}");
-    }
-
-    #[test]
-    fn pitot_is_continuous_at_mach_one() {
-        let a = pitot_total_pressure(1.0 - 1e-9, 1.0);
-        let b = pitot_total_pressure(1.0, 1.0);
-        assert!((a - b).abs() < 1e-6, "{a} {b}");
-    }
-}
+mod tests;

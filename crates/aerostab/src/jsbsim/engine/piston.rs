@@ -154,7 +154,11 @@ impl Piston {
             Some(b) => {
                 let unit = b.attribute("unit").unwrap_or("LBS/HP*HR");
                 if unit != "LBS/HP*HR" {
-                    return Err(ctx.err(b, "bsfc", format!("unit {unit:?} is not supported (LBS/HP*HR)")));
+                    return Err(ctx.err(
+                        b,
+                        "bsfc",
+                        format!("unit {unit:?} is not supported (LBS/HP*HR)"),
+                    ));
                 }
                 Some(ctx.number(b)?)
             }
@@ -205,8 +209,9 @@ impl Piston {
         } else {
             z_airbox_given
         };
-        let z_throttle =
-            (peak / (idle_rpm * stroke_in / 360.0)) * (STANDARD_PRESSURE / min_map - 1.0) - z_airbox;
+        let z_throttle = (peak / (idle_rpm * stroke_in / 360.0))
+            * (STANDARD_PRESSURE / min_map - 1.0)
+            - z_airbox;
         let mixture_efficiency = match internal_table(ctx, node, "MIXTURE")? {
             Some(t) => t,
             None => default_mixture_table(),

@@ -71,9 +71,8 @@ impl Propeller {
     pub(super) fn read(ctx: &Ctx, node: X, actx: &Ctx, thruster: X) -> Result<Propeller> {
         let length = |u: &str| to_si(Quantity::Length, u);
         let inertia = |u: &str| to_si(Quantity::Inertia, u);
-        let diameter = opt_num(ctx, node, "diameter", "FT", &length)?.ok_or_else(|| {
-            ctx.err(node, "diameter", "a propeller needs a <diameter>")
-        })?;
+        let diameter = opt_num(ctx, node, "diameter", "FT", &length)?
+            .ok_or_else(|| ctx.err(node, "diameter", "a propeller needs a <diameter>"))?;
         let ixx = opt_num(ctx, node, "ixx", "SLUG*FT2", &inertia)?
             .ok_or_else(|| ctx.err(node, "ixx", "a propeller needs an <ixx>"))?;
         let min_pitch = opt_plain(ctx, node, "minpitch")?.unwrap_or(0.0);

@@ -63,7 +63,9 @@ pub struct Turbine {
 #[derive(Debug, Clone, serde::Serialize)]
 enum Spool {
     /// FGSpoolUp with its inverse spool time `delay` = k·90/(BPR + 3), %/s.
-    Default { delay: f64 },
+    Default {
+        delay: f64,
+    },
     Function(EngineFn),
 }
 
