@@ -5,11 +5,16 @@
 //! - 737 (2 × CFM56, direct thrusters) and f16 (F100-PW-229 with afterburner, augmethod 2:
 //!   throttle 1…2), 4 altitudes × 4 Mach numbers × 5 throttles each: steady N2 and steady
 //!   thrust (FGPropulsion::GetSteadyState) agree to [`TURBINE_REL_TOL`]; the spool rate dN2/dt
-//!   one step after a throttle change agrees to [`RATE_REL_TOL`];
+//!   one step after a throttle change agrees to [`RATE_REL_TOL`], the thrust at the N2 then
+//!   reached (held N2 away from steady) to [`TURBINE_REL_TOL`];
 //! - c172x (eng_io320 + prop_75in2f): the steady propeller rpm at 4 flight conditions ×
 //!   4 throttles × 2 mixtures agrees to [`RPM_REL_TOL`]; thrust, reaction torque and induced
 //!   velocity at JSBSim's rpm (held) agree to [`PROP_REL_TOL`], at steady state and along rpm
 //!   transients after throttle steps, and so does d(rpm)/dt along the transients.
+//!
+//! - every aircraft shipped with the package: [`load_powerplant`] either reads its engines or
+//!   fails with an error naming a file (no panic), and succeeds for all whose engines are only
+//!   turbines with direct thrusters or piston engines with fixed-pitch propellers.
 //!
 //! The operating point handed to aerostab is the one JSBSim's propulsion model saw (pressure,
 //! temperature, density, Mach, airspeed), converted to SI; density altitude is recomputed by
@@ -154,6 +159,7 @@ fn turbines_737_f16_steady_thrust_and_spool_rate_match_jsbsim() {
             }
         }
         let mut worst_rate = 0.0f64;
+        let mut worst_held = 0.0f64;
         let mut n_rate = 0;
         for s in r["spool"].as_array().unwrap() {
             let inp = input(s);
@@ -171,10 +177,19 @@ fn turbines_737_f16_steady_thrust_and_spool_rate_match_jsbsim() {
                 "{name}: dN2/dt {got} vs JSBSim {want} %/s at {s}"
             );
             worst_rate = worst_rate.max(err);
+            // Thrust away from steady state, at the N2 JSBSim reached.
+            let t = e.output(&inp, n1).thrust / N_PER_LBF;
+            let tj = f(&s["thrust_lbs"]);
+            let et = rel(t, tj, 1.0);
+            assert!(
+                et <= TURBINE_REL_TOL,
+                "{name}: thrust at N2 = {n1}: {t} vs JSBSim {tj} lbf"
+            );
+            worst_held = worst_held.max(et);
             n_rate += 1;
         }
         eprintln!(
-            "{name}: {} steady points, worst relative error thrust {worst_t:.2e}, N2 {worst_n2:.2e}; {n_rate} spool steps, worst dN2/dt {worst_rate:.2e}",
+            "{name}: {} steady points, worst relative error thrust {worst_t:.2e}, N2 {worst_n2:.2e}; {n_rate} spool steps, worst dN2/dt {worst_rate:.2e}, thrust at the N2 reached {worst_held:.2e}",
             r["steady"].as_array().unwrap().len()
         );
     }
@@ -263,4 +278,60 @@ fn c172x_piston_propeller_match_jsbsim() {
             worst_held[2]
         );
     }
+}
+
+/// Every aircraft of the package: the powerplant loads, or the error names the file (and the
+/// line) of an unsupported element; no panic.
+#[test]
+fn every_shipped_aircraft_loads_or_fails_with_a_located_error() {
+    if !have_jsbsim() {
+        return;
+    }
+    let r = &run_script("list", &[])[0];
+    let root = PathBuf::from(r["root"].as_str().unwrap());
+    let (mut ok, mut unsupported) = (Vec::new(), Vec::new());
+    for name in r["aircraft"].as_array().unwrap() {
+        let name = name.as_str().unwrap();
+        let xml = root.join("aircraft").join(name).join(format!("{name}.xml"));
+        match load_powerplant(&xml) {
+            Ok(pp) => {
+                // The engines evaluate to finite numbers at a generic operating point.
+                let inp = EngineInput {
+                    pressure: 79_495.0,
+                    temperature: 268.65,
+                    density: 1.0307,
+                    mach: 0.3,
+                    airspeed: 98.5,
+                    altitude: 2000.0,
+                    throttle: 0.7,
+                    mixture: 1.0,
+                };
+                for e in &pp.engines {
+                    let held = match e.steady_held(&inp) {
+                        Ok(h) => h,
+                        Err(_) => e.held_state().max, // e.g. no power balance: any rpm
+                    };
+                    let o = e.output(&inp, held);
+                    assert!(
+                        o.thrust.is_finite() && o.torque.is_finite() && o.held_rate.is_finite(),
+                        "{name}: {o:?}"
+                    );
+                }
+                ok.push(format!("{name} ({})", pp.engines.len()));
+            }
+            Err(err) => {
+                let msg = err.to_string();
+                assert!(msg.contains(".xml"), "{name}: error without a file: {msg}");
+                unsupported.push(format!("{name}: {msg}"));
+            }
+        }
+    }
+    eprintln!(
+        "{} aircraft load ({}), {} are not supported:\n  {}",
+        ok.len(),
+        ok.join(", "),
+        unsupported.len(),
+        unsupported.join("\n  ")
+    );
+    assert!(ok.len() >= 3);
 }

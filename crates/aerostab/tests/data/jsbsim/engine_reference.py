@@ -12,7 +12,9 @@ engines run at a fixed operating point while time advances.
       started (propulsion/set-running = -1), one step is run so that the propulsion inputs
       hold the point, and FGPropulsion::GetSteadyState marches the engines to steady state;
       written: thrust-lbs, n1, n2 per engine and the operating point JSBSim used. Also spool
-      steps: from steady state at one throttle, one time step at another, giving dN2/dt.
+      steps: from steady state at one throttle, one time step at another, giving dN2/dt and
+      the thrust at the N2 reached (FGTurbine::Run computes thrust after its Seek).
+  --list: the package's root directory and aircraft names (for the load-everything test).
   --case piston AIRCRAFT...: the c172x style engine + propeller. Steady: the engine is run
       (time-marched at dt = 1/120 s) until the propeller rpm is constant to 1e-9 relative;
       written: rpm, thrust, torque, induced velocity. Held: from steady state at one throttle
@@ -23,6 +25,7 @@ engines run at a fixed operating point while time advances.
       manifold pressure is at its steady value for the rpm, as aerostab models it).
 
 Usage: engine_reference.py --case turbine|piston AIRCRAFT [AIRCRAFT ...] --out FILE.json
+       engine_reference.py --case list --out FILE.json
 The aircraft and engine files are JSBSim's (GPL/LGPL); they are read from the installed
 package, not copied into the aerostab repository.
 """
@@ -147,6 +150,7 @@ def turbine(aircraft, tmp):
                 fdm.run()
                 spool.append(dict(throttle=t1, atmos=atmos(fdm), n2_before=n2_0,
                                   n2_after=fdm["propulsion/engine[0]/n2"],
+                                  thrust_lbs=fdm["propulsion/engine[0]/thrust-lbs"],
                                   dt=fdm["simulation/dt"]))
     return dict(aircraft=aircraft, xml=src, engines=n, steady=steady, spool=spool)
 
@@ -205,11 +209,18 @@ def piston(aircraft, tmp):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("aircraft", nargs="+")
-    ap.add_argument("--case", choices=("turbine", "piston"), required=True)
+    ap.add_argument("aircraft", nargs="*")
+    ap.add_argument("--case", choices=("turbine", "piston", "list"), required=True)
     ap.add_argument("--out", required=True, help="JSON file to write (JSBSim prints to stdout)")
     a = ap.parse_args()
     out_path = os.path.abspath(a.out)
+    if a.case == "list":
+        pkg = jsbsim.get_default_root_dir()
+        names = sorted(d for d in os.listdir(os.path.join(pkg, "aircraft"))
+                       if os.path.isfile(os.path.join(pkg, "aircraft", d, d + ".xml")))
+        with open(out_path, "w") as f:
+            json.dump([dict(root=pkg, aircraft=names)], f)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         os.chdir(tmp)
         run = turbine if a.case == "turbine" else piston
