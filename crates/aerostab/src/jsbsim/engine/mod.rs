@@ -7,8 +7,10 @@
 //! analysis holds at trim ([`HeldState`]): the spool speed N2 of a turbine, the propeller rpm
 //! of a piston engine.
 //!
-//! Implemented (facts from JSBSim 1.3.3's C++ source, `src/models/propulsion/`, and checked
-//! against the PyPI package by `tests/jsbsim_engine_pyref.rs`):
+//! Implemented (facts from JSBSim's C++ source, `src/models/propulsion/FG{Turbine, Piston,
+//! Propeller, Thruster, Engine}.cpp` and `src/models/FGPropulsion.cpp`, read at commit
+//! 0b688c80 — since v1.3.1 these files changed only in logging and comments — and checked
+//! against the PyPI package 1.3.3 by `tests/jsbsim_engine_pyref.rs`, to 1e-13 … 1e-7):
 //! - [`Turbine`] (`<turbine_engine>` + `<direct>` thruster): FGTurbine's "Run" phase in
 //!   steady state, with N2 held;
 //! - [`Piston`] + [`Propeller`] (`<piston_engine>` + fixed-pitch `<propeller>`): FGPiston's
