@@ -7,8 +7,10 @@
 //! analysis holds at trim ([`HeldState`]): the spool speed N2 of a turbine, the propeller rpm
 //! of a piston engine.
 //!
-//! Implemented (facts from JSBSim 1.3.3's C++ source, `src/models/propulsion/`, and checked
-//! against the PyPI package by `tests/jsbsim_engine_pyref.rs`):
+//! Implemented (facts from JSBSim's C++ source, `src/models/propulsion/FG{Turbine, Piston,
+//! Propeller, Thruster, Engine}.cpp` and `src/models/FGPropulsion.cpp`, read at commit
+//! 0b688c80 — since v1.3.1 these files changed only in logging and comments — and checked
+//! against the PyPI package 1.3.3 by `tests/jsbsim_engine_pyref.rs`, to 1e-13 … 1e-7):
 //! - [`Turbine`] (`<turbine_engine>` + `<direct>` thruster): FGTurbine's "Run" phase in
 //!   steady state, with N2 held;
 //! - [`Piston`] + [`Propeller`] (`<piston_engine>` + fixed-pitch `<propeller>`): FGPiston's
@@ -99,6 +101,9 @@ pub struct HeldState {
 }
 
 /// One engine + thruster of a JSBSim model, evaluated at steady or held conditions.
+// The variants hold their models by value (the API's shape); a powerplant holds a few, built
+// once, so the size difference does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, serde::Serialize)]
 pub enum Engine {
     /// `<turbine_engine>` with a `<direct>` thruster (FGTurbine + FGThruster).
@@ -256,7 +261,9 @@ pub fn load_powerplant_with(aircraft_xml: &Path, engine_dir: &Path) -> Result<Po
         let thruster = with_definition(&ctx, thruster_el, &dirs, THRUSTER_TAGS, |c, d| {
             Ok(match d.tag_name().name() {
                 "direct" => ThrusterDef::Direct,
-                "propeller" => ThrusterDef::Propeller(Propeller::read(c, d, &ctx, thruster_el)?),
+                "propeller" => {
+                    ThrusterDef::Propeller(Box::new(Propeller::read(c, d, &ctx, thruster_el)?))
+                }
                 other => {
                     return Err(c.err(
                         d,
@@ -270,7 +277,7 @@ pub fn load_powerplant_with(aircraft_xml: &Path, engine_dir: &Path) -> Result<Po
             (EngineDef::Turbine(t), ThrusterDef::Direct) => Engine::Turbine(t),
             (EngineDef::Piston(p), ThrusterDef::Propeller(pr)) => Engine::Piston {
                 engine: p,
-                propeller: pr,
+                propeller: *pr,
             },
             (EngineDef::Turbine(_), _) => {
                 return Err(ctx.err(
@@ -298,7 +305,7 @@ enum EngineDef {
 
 enum ThrusterDef {
     Direct,
-    Propeller(Propeller),
+    Propeller(Box<Propeller>),
 }
 
 const ENGINE_TAGS: &[&str] = &[
@@ -488,14 +495,14 @@ const EARTH_RADIUS: f64 = 6_356_766.0;
 /// StdAtmosTemperatureTable): base geopotential altitude (ft), base temperature (°R).
 const LAYERS_FT_R: [(f64, f64); 9] = [
     (0.0, 518.67),
-    (36_089.2388, 389.97),
-    (65_616.7979, 389.97),
-    (104_986.8766, 411.57),
-    (154_199.4751, 487.17),
-    (167_322.8346, 487.17),
-    (232_939.6325, 386.37),
-    (278_385.8268, 336.5028),
-    (298_556.4304, 336.5028),
+    (36089.2388, 389.97),
+    (65616.7979, 389.97),
+    (104986.8766, 411.57),
+    (154199.4751, 487.17),
+    (167322.8346, 487.17),
+    (232939.6325, 386.37),
+    (278385.8268, 336.5028),
+    (298556.4304, 336.5028),
 ];
 /// JSBSim's standard sea-level pressure, 2116.228 psf (FGAtmosphere::StdDaySLpressure, i.e.
 /// 101325 Pa divided by its psftopa = 47.88), in Pa: 5.4e-6 above 101325 Pa.
@@ -641,23 +648,4 @@ pub(crate) fn internal_table(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn density_altitude_inverts_the_standard_atmosphere() {
-        // ISA sea level and 11 km tropopause.
-        assert!(density_altitude(sl_density()).abs() < 1e-6);
-        let rho11 = 0.36391; // kg/m3 at 11 km geopotential (ISA tables)
-        let h = density_altitude(rho11);
-        let h11 = 11_000.0 * EARTH_RADIUS / (EARTH_RADIUS - 11_000.0);
-        assert!((h - h11).abs() < 5.0, "{h} vs {h11}");
-    }
-
-    #[test]
-    fn pitot_is_continuous_at_mach_one() {
-        let a = pitot_total_pressure(1.0 - 1e-9, 1.0);
-        let b = pitot_total_pressure(1.0, 1.0);
-        assert!((a - b).abs() < 1e-6, "{a} {b}");
-    }
-}
+mod tests;
