@@ -55,7 +55,7 @@ fn boeing747_fc9_modes_through_the_flight_model() {
         ("roll", -0.56194, 0.0),
         ("spiral", -0.00728, 0.0),
     ] {
-        let mag = (re * re + im * im as f64).sqrt();
+        let mag = f64::hypot(re, im);
         assert!(
             ev.iter()
                 .any(|e| ((e.re - re).powi(2) + (e.im - im).powi(2)).sqrt() <= 0.02 * mag),
