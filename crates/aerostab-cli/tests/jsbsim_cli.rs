@@ -1,11 +1,9 @@
-//! `aerostab trim --model X.xml` end to end (review item 1, P0): the 737 trims like the direct
-//! JSBSim trim that `import-jsbsim --trim-*` prints (thrust pitching moment included there; the
-//! sampled model has thrust along body x, which moves alpha by < 0.03° and the elevator by
-//! < 0.07° for the 737), alpha within 0.1° and elevator within 0.2°, at 136 m/s / 3000 m
-//! (was a post-stall alpha = 22.58°), 180 m/s / 3000 m and 228.6 m/s / 9144 m (both were
-//! "UNTRIMMABLE: throttle limit"); the warning block of the sampling losses is printed on
-//! stderr and the JSON flags the notional engine. Also (brief item 4): the model file
-//! `import-jsbsim` writes loads with `--model`.
+//! `aerostab trim --model X.xml` end to end: the 737 file evaluated directly (engines, thrust
+//! lines, gear down as JSBSim starts) trims like JSBSim 1.3.3's own FULL trim of the same file
+//! (PyPI `jsbsim`, run by crates/aerostab/tests/data/jsbsim/linearize_reference.py), alpha
+//! within 0.1° and elevator within 0.2°, at 136 m/s / 3000 m, 180 m/s / 3000 m and
+//! 228.6 m/s / 9144 m, with no sampling warning. Also: the model file `import-jsbsim` writes
+//! (an export onto the S&L build-up) loads with `--model`.
 //!
 //! Needs the aircraft XML of the `jsbsim` Python package; skips with a message when it is
 //! missing, unless AEROSTAB_REQUIRE_PYREF=1.
@@ -24,13 +22,32 @@ fn aircraft_dir() -> Option<PathBuf> {
     jsbsim_dir::aircraft_dir("jsbsim_cli")
 }
 
-/// Value after `key` on the line starting with it in import-jsbsim's trim printout.
-fn printed(text: &str, key: &str) -> f64 {
-    text.lines()
-        .find_map(|l| l.trim().strip_prefix(key))
-        .and_then(|r| r.split_whitespace().next())
-        .and_then(|x| x.parse().ok())
-        .unwrap_or_else(|| panic!("no {key} in {text}"))
+/// JSBSim's own FULL trim of `name` at (altitude ft, speed ft/s) cases, from
+/// `crates/aerostab/tests/data/jsbsim/linearize_reference.py`.
+fn jsbsim_trims(cases: &[(f64, f64)]) -> Vec<Value> {
+    let py = std::env::var("AEROSTAB_PYTHON").unwrap_or_else(|_| "python3".into());
+    let script = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../aerostab/tests/data/jsbsim/linearize_reference.py"
+    );
+    let out = std::env::temp_dir().join(format!(
+        "aerostab_jsbsim_cli_ref_{}.json",
+        std::process::id()
+    ));
+    let mut cmd = std::process::Command::new(py);
+    cmd.arg(script).arg("--no-defaults").arg("--out").arg(&out);
+    for (h, v) in cases {
+        cmd.arg("--case").arg(format!("737,{h},{v}"));
+    }
+    let o = cmd.output().expect("runs python");
+    assert!(
+        o.status.success(),
+        "reference script failed:\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = std::fs::read_to_string(&out).expect("reference JSON");
+    let _ = std::fs::remove_file(&out);
+    serde_json::from_str(&text).expect("reference JSON parses")
 }
 
 #[test]
@@ -40,8 +57,11 @@ fn trim_model_xml_matches_direct_trim() {
     let xml = xml.to_str().unwrap();
     let tmp = std::env::temp_dir().join(format!("aerostab_jsbsim_cli_{}", std::process::id()));
     let out_dir = tmp.to_str().unwrap();
-    for (h, v) in [("3000", "136"), ("3000", "180"), ("9144", "228.6")] {
-        let (ok, direct, err) = run(&[
+    let cases = [("3000", "136"), ("3000", "180"), ("9144", "228.6")];
+    let ft = |x: &str| x.parse::<f64>().unwrap() / 0.3048;
+    let refs = jsbsim_trims(&cases.map(|(h, v)| (ft(h), ft(v))));
+    for ((h, v), r) in cases.iter().zip(&refs) {
+        let (ok, _, err) = run(&[
             "import-jsbsim",
             xml,
             "--out",
@@ -52,10 +72,6 @@ fn trim_model_xml_matches_direct_trim() {
             v,
         ]);
         assert!(ok, "{err}");
-        let (a0, e0) = (
-            printed(&direct, "alpha_deg"),
-            printed(&direct, "elevator_deg"),
-        );
         let (ok, out, err) = run(&[
             "trim",
             "--model",
@@ -68,20 +84,31 @@ fn trim_model_xml_matches_direct_trim() {
         ]);
         assert!(ok, "{h} m {v} m/s: {out} {err}");
         assert!(
-            err.contains("WARNING: JSBSim model sampled") && err.contains("NOTIONAL engine"),
-            "{err}"
+            !err.contains("sampled"),
+            "evaluated directly, not sampled: {err}"
         );
         let j: Value = serde_json::from_str(&out).unwrap();
-        assert_eq!(j["notional_engine"], true);
-        let (a, e) = (
-            j["alpha_deg"].as_f64().unwrap(),
-            j["elevator_deg"].as_f64().unwrap(),
-        );
+        let t = &j["trim"];
+        let a = t["alpha_deg"].as_f64().unwrap();
+        let e = t["controls"]["fcs/elevator-pos-rad"]["value"]
+            .as_f64()
+            .unwrap();
+        let a0 = r["trim"]["alpha_rad"].as_f64().unwrap().to_degrees();
+        let e0 = r["trim"]["surfaces_rad"]["elevator"]
+            .as_f64()
+            .unwrap()
+            .to_degrees();
         eprintln!(
-            "737 {h} m {v} m/s: trim --model alpha {a:.4} elevator {e:.4}; direct {a0:.4} {e0:.4}"
+            "737 {h} m {v} m/s: trim --model alpha {a:.4} elevator {e:.4}; JSBSim {a0:.4} {e0:.4}"
         );
-        assert!((a - a0).abs() < 0.1, "{h} m {v} m/s: alpha {a} vs {a0}");
-        assert!((e - e0).abs() < 0.2, "{h} m {v} m/s: elevator {e} vs {e0}");
+        assert!(
+            (a - a0).abs() < 0.1,
+            "{h} m {v} m/s: alpha {a} vs JSBSim {a0}"
+        );
+        assert!(
+            (e - e0).abs() < 0.2,
+            "{h} m {v} m/s: elevator {e} vs JSBSim {e0}"
+        );
     }
     // The imported model file (written by the last import) loads with --model.
     let toml = tmp.join("737.toml");
