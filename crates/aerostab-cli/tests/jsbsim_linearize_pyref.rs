@@ -128,3 +128,66 @@ fn linearize_matches_jsbsim_fglinearization() {
     }
     assert!(failures.is_empty(), "outside tolerance: {failures:?}");
 }
+
+/// `linearize --geometry` flies the geometry's derivatives as linear aerodynamics
+/// (`linear::DerivativeModel`) through the generic trim and linearisation; at the derivatives'
+/// own reference condition it must give back the modes of the linear model itself
+/// (`modes --geometry`, the small-perturbation equations of CR-2144 form): the Hawker 800XP at
+/// Mach 0.4, 3000 m, each eigenvalue within 0.5 % of |λ| (the nonlinear rigid-body equations
+/// keep small terms the linear form drops).
+#[test]
+fn linearize_geometry_matches_the_linear_model() {
+    let root = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/hawker800xp.toml"
+    );
+    let (ok, out, err) = cli::run(&[
+        "modes",
+        "--geometry",
+        root,
+        "--mach",
+        "0.4",
+        "--altitude",
+        "3000",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let lin: Value = serde_json::from_str(&out).unwrap();
+    let speed = aerostab::atmosphere::isa(3000.0)
+        .unwrap()
+        .speed_from_mach(0.4);
+    let (ok, out, err) = cli::run(&[
+        "linearize",
+        "--geometry",
+        root,
+        "--speed",
+        &speed.to_string(),
+        "--altitude",
+        "3000",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let non: Value = serde_json::from_str(&out).unwrap();
+    let ev = |v: &Value, path: &[&str]| -> Vec<(f64, f64)> {
+        let mut x = v;
+        for p in path {
+            x = &x[*p];
+        }
+        x.as_array()
+            .unwrap_or_else(|| panic!("no {path:?}"))
+            .iter()
+            .map(|e| (e[0].as_f64().unwrap(), e[1].as_f64().unwrap()))
+            .collect()
+    };
+    let ours = ev(&non, &["eigenvalues"]);
+    let mut expected = ev(&lin, &["longitudinal", "eigenvalues"]);
+    expected.extend(ev(&lin, &["lateral", "eigenvalues"]));
+    for (re, im) in expected {
+        let mag = re.hypot(im);
+        assert!(
+            ours.iter()
+                .any(|(a, b)| (a - re).hypot(b - im) <= 5e-3 * mag),
+            "{re} {im}i not among {ours:?}"
+        );
+    }
+}

@@ -7,6 +7,7 @@ use super::trim::{emit, exit_incomplete, units_json, TrimArgs};
 use super::CmdResult;
 use aerostab::flight_model::FlightModel;
 use aerostab::jsbsim::JsbsimAircraft;
+use aerostab::linear::DerivativeModel;
 use aerostab::linearise::general::{
     linearise_full, linearise_stability, to_linearisation, StateSpaceModel,
 };
@@ -16,18 +17,67 @@ use aerostab::units::{UnitSystem, RAD_PER_DEG};
 use serde_json::{json, Value};
 use std::path::PathBuf;
 
-/// The JSBSim file to evaluate directly, when `--model` names one and the trim is speed-given
-/// (steady-sideslip trims of JSBSim files still use the sampled tables).
-pub fn direct_path(args: &TrimArgs) -> Option<PathBuf> {
-    let p = args.model.model.as_ref()?;
-    (aerostab::model::Aircraft::is_jsbsim_file(p) && !args.sideslip).then(|| p.clone())
+/// A model the generic path flies: a JSBSim file evaluated directly, or a geometry's
+/// derivatives as linear aerodynamics.
+pub enum Direct {
+    /// `--model X.xml`.
+    Jsbsim(PathBuf),
+    /// `--geometry FILE`.
+    Geometry(PathBuf),
 }
 
-fn load(args: &TrimArgs, path: &PathBuf) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {
-    if args.xcg.is_some() || args.atmosphere.is_some() || args.extrapolate {
-        return Err("--xcg, --atmosphere and --extrapolate apply to tabulated models; a JSBSim file gives its own c.g. and atmosphere".into());
+/// The model to fly on the generic path, when `--model` names a JSBSim file or `--geometry`
+/// is given and the trim is speed-given (steady-sideslip trims of JSBSim files still use the
+/// sampled tables).
+pub fn direct_path(args: &TrimArgs) -> Option<Direct> {
+    if args.sideslip {
+        return None;
     }
-    Ok(JsbsimAircraft::load(path)?)
+    if let Some(g) = &args.model.geometry {
+        return Some(Direct::Geometry(g.clone()));
+    }
+    let p = args.model.model.as_ref()?;
+    aerostab::model::Aircraft::is_jsbsim_file(p).then(|| Direct::Jsbsim(p.clone()))
+}
+
+fn check_flags(args: &TrimArgs) -> Result<(), Box<dyn std::error::Error>> {
+    if args.xcg.is_some() || args.atmosphere.is_some() || args.extrapolate {
+        return Err("--xcg, --atmosphere and --extrapolate apply to tabulated models; a JSBSim file or a geometry gives its own c.g. and atmosphere".into());
+    }
+    Ok(())
+}
+
+/// The derivative model of `--geometry path` at the trim's Mach and altitude, level flight.
+fn geometry_model(
+    args: &TrimArgs,
+    path: &PathBuf,
+) -> Result<DerivativeModel, Box<dyn std::error::Error>> {
+    use aerostab::geometry::{self, Method};
+    let method = match args.model.method.as_str() {
+        "vlm" => Method::Vlm,
+        "datcom" => Method::Datcom,
+        other => return Err(format!("--method `{other}`: expected vlm or datcom").into()),
+    };
+    let sp = spec(args)?;
+    let atm = aerostab::atmosphere::isa(sp.altitude)?;
+    let geom = geometry::read(path)?;
+    let mach = atm.mach_from_speed(sp.speed);
+    let (lm, _) =
+        aerostab::wfm::level::geometry_linear_model(&geom, mach, sp.altitude, None, method)?;
+    Ok(DerivativeModel::new(lm)?)
+}
+
+/// Runs `f` on the model `which` names.
+fn with_model(
+    args: &TrimArgs,
+    which: &Direct,
+    f: &dyn Fn(&dyn FlightModel) -> CmdResult,
+) -> CmdResult {
+    check_flags(args)?;
+    match which {
+        Direct::Jsbsim(p) => f(&JsbsimAircraft::load(p)?),
+        Direct::Geometry(p) => f(&geometry_model(args, p)?),
+    }
 }
 
 fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
@@ -118,19 +168,22 @@ fn state_space_json(s: &StateSpaceModel) -> Value {
     })
 }
 
-/// `aerostab trim --model X.xml` evaluated directly.
-pub fn trim(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
-    let model = load(args, path)?;
-    let out = trim_model(&model, &spec(args)?, None);
+/// `aerostab trim` of a model on the generic path.
+pub fn trim(args: &TrimArgs, which: &Direct, as_json: bool) -> CmdResult {
+    with_model(args, which, &|m| trim_one(args, m, as_json))
+}
+
+fn trim_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResult {
+    let out = trim_model(model, &spec(args)?, None);
     let u = args.units.system();
-    let v = trim_json(&model, &out, u);
+    let v = trim_json(model, &out, u);
     let text = if as_json {
         format!(
             "{}\n",
             serde_json::to_string_pretty(&json!({"trim": v, "units": units_json(u)}))?
         )
     } else {
-        text_of(&model, &v)
+        text_of(model, &v)
     };
     emit(&text)?;
     if out.trim().is_none() {
@@ -176,11 +229,14 @@ fn text_of(model: &dyn FlightModel, v: &Value) -> String {
     o
 }
 
-/// `aerostab linearize --model X.xml` evaluated directly: the 8-state model of paper 000
-/// (density and held states frozen at trim) with its modes, and the full model.
-pub fn linearize(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
-    let model = load(args, path)?;
-    let out = trim_model(&model, &spec(args)?, None);
+/// `aerostab linearize` of a model on the generic path: the 8-state model of paper 000
+/// (density frozen at trim, engine quasi-steady) with its modes, and the full model.
+pub fn linearize(args: &TrimArgs, which: &Direct, as_json: bool) -> CmdResult {
+    with_model(args, which, &|m| linearize_one(args, m, as_json))
+}
+
+fn linearize_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResult {
+    let out = trim_model(model, &spec(args)?, None);
     let u = args.units.system();
     let t = match &out {
         ModelTrimOutcome::Trimmed(t) => t,
@@ -188,12 +244,12 @@ pub fn linearize(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
             return Err(format!("cannot linearise: the point is untrimmable — {reason}").into())
         }
     };
-    let lin8 = linearise_stability(&model, t)?;
-    let full = linearise_full(&model, t)?;
-    let st = stability(&to_linearisation(&model, &lin8)?)?;
+    let lin8 = linearise_stability(model, t)?;
+    let full = linearise_full(model, t)?;
+    let st = stability(&to_linearisation(model, &lin8)?)?;
     if as_json {
         let v = json!({
-            "trim": trim_json(&model, &out, u),
+            "trim": trim_json(model, &out, u),
             "states": lin8.state_names,
             "state_units": lin8.state_units,
             "stability_model": state_space_json(&lin8),
@@ -211,7 +267,7 @@ pub fn linearize(args: &TrimArgs, path: &PathBuf, as_json: bool) -> CmdResult {
         emit(&format!("{}\n", serde_json::to_string_pretty(&v)?))?;
         return Ok(());
     }
-    let mut o = text_of(&model, &trim_json(&model, &out, u));
+    let mut o = text_of(model, &trim_json(model, &out, u));
     use std::fmt::Write;
     let _ = writeln!(
         o,

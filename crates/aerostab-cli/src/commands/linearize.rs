@@ -37,8 +37,8 @@ pub fn modes_json(st: &Stability) -> Result<Value, serde_json::Error> {
 
 /// Runs `aerostab linearize`.
 pub fn run(args: &Args) -> CmdResult {
-    if let Some(path) = super::direct::direct_path(&args.trim) {
-        return super::direct::linearize(&args.trim, &path, args.json);
+    if let Some(which) = super::direct::direct_path(&args.trim) {
+        return super::direct::linearize(&args.trim, &which, args.json);
     }
     let ac = args.trim.aircraft()?;
     let r = args.trim.run_trim(&ac)?;

@@ -66,13 +66,10 @@ pub fn run(args: &Args) -> CmdResult {
     Ok(())
 }
 
-/// The linear model of a geometry at the requested case: derivatives estimated by the chosen
-/// method (geometry::derivative_table), ISA at the altitude, speed from the Mach; α given, or
-/// the level-flight α where the estimated CL equals W/(q̄S), linearly interpolated between the
-/// 0.5° samples of −5…20° (an error if no such α lies in that range).
+/// The linear model of a geometry at the requested case
+/// ([`aerostab::wfm::level::geometry_linear_model`]: α given, or level flight).
 fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::error::Error>> {
     use aerostab::geometry::{self, Method};
-    use aerostab::wfm::case::{linear_model_from_sample, FlightCase};
     let method = match args.method.as_str() {
         "vlm" => Method::Vlm,
         "datcom" => Method::Datcom,
@@ -81,57 +78,17 @@ fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::
     let (Some(mach), Some(altitude)) = (args.mach, args.altitude.map(|h| h.si(1.0))) else {
         return Err("--geometry needs --mach and --altitude".into());
     };
-    if !(mach.is_finite() && mach > 0.0) {
-        return Err(format!("--mach {mach}: must be a positive number").into());
-    }
     let geom = geometry::read(path)?;
-    let alpha = match args.alpha {
-        Some(a) if a.is_finite() => a.to_radians(),
-        Some(a) => return Err(format!("--alpha {a}: not a finite number").into()),
-        None => {
-            let alphas: Vec<f64> = (0..=50)
-                .map(|i| (-5.0 + 0.5 * i as f64).to_radians())
-                .collect();
-            let table = geometry::derivative_table(&geom, &[mach], altitude, &alphas, method)?;
-            let atm = aerostab::atmosphere::isa(altitude)?;
-            let qbar = atm.dynamic_pressure(atm.speed_from_mach(mach));
-            let cl_level = table.mass.mass * aerostab::units::G0 / (qbar * table.reference.area);
-            let cl = |a: f64| -> Result<f64, Box<dyn std::error::Error>> {
-                let s = table.at(mach, a)?;
-                s.nondimensional
-                    .get("CL")
-                    .copied()
-                    .ok_or_else(|| "the geometry estimate has no CL".into())
-            };
-            let mut found = None;
-            for w in alphas.windows(2) {
-                let (c0, c1) = (cl(w[0])? - cl_level, cl(w[1])? - cl_level);
-                if c0 == 0.0 || c0 * c1 < 0.0 {
-                    found = Some(w[0] + (w[1] - w[0]) * c0 / (c0 - c1));
-                    break;
-                }
-            }
-            let a = found.ok_or_else(|| {
-                format!(
-                    "no level-flight angle of attack in −5…20°: needs CL = {cl_level:.3} at Mach {mach}, {altitude} m; give --alpha"
-                )
-            })?;
-            eprintln!(
-                "level flight: CL = W/(q̄S) = {cl_level:.4} at alpha = {:.3} deg ({} estimate)",
-                a.to_degrees(),
-                method.name()
-            );
-            a
-        }
-    };
-    let table = geometry::derivative_table(&geom, &[mach], altitude, &[alpha], method)?;
-    let sample = table.at(mach, alpha)?;
-    let case = FlightCase {
-        mach,
-        altitude,
-        alpha,
-    };
-    let (model, _) = linear_model_from_sample(&table, &sample, &case)?;
+    let alpha = args.alpha.map(f64::to_radians);
+    let (model, a) =
+        aerostab::wfm::level::geometry_linear_model(&geom, mach, altitude, alpha, method)?;
+    if args.alpha.is_none() {
+        eprintln!(
+            "level flight: CL = W/(q̄S) at alpha = {:.3} deg ({} estimate)",
+            a.to_degrees(),
+            method.name()
+        );
+    }
     Ok(model)
 }
 

@@ -46,9 +46,18 @@ pub struct ModelArgs {
     /// Embedded aircraft (only `f16`: Stevens, Lewis & Johnson App. A).
     #[arg(long, default_value = "f16")]
     pub aircraft: String,
-    /// A model file of your own (TOML + CSV, docs/nonlinear-model-format.md); overrides --aircraft.
-    #[arg(long)]
+    /// A model file of your own (TOML + CSV, docs/nonlinear-model-format.md; or a JSBSim
+    /// aircraft XML file, evaluated directly); overrides --aircraft.
+    #[arg(long, conflicts_with = "geometry")]
     pub model: Option<PathBuf>,
+    /// An aircraft geometry (geometry TOML or AVL `.avl`, docs/geometry-format.md): its
+    /// stability derivatives are estimated at the trim's Mach and altitude in level flight and
+    /// flown as linear aerodynamics about that condition (docs/flight-model.md).
+    #[arg(long)]
+    pub geometry: Option<PathBuf>,
+    /// Estimation method for --geometry: vlm (vortex lattice) or datcom.
+    #[arg(long, default_value = "vlm", requires = "geometry")]
+    pub method: String,
 }
 
 impl ModelArgs {
@@ -61,6 +70,9 @@ impl ModelArgs {
     /// 0.4) and the warning block of [`aerostab::jsbsim::adapter::sampling_warning`] is
     /// printed on stderr.
     pub fn load_at_mach(&self, mach: Option<f64>) -> Result<Aircraft, Box<dyn std::error::Error>> {
+        if self.geometry.is_some() {
+            return Err("--geometry is flown by `trim` and `linearize` (speed-given trims); for this command use `modes --geometry` or `wfm --geometry`".into());
+        }
         if let Some(p) = &self.model {
             let ac = Aircraft::from_file_at_mach(p, mach)?;
             if aerostab::jsbsim::adapter::is_sampled(&ac) {
@@ -497,8 +509,8 @@ pub struct Args {
 /// is still printed — as JSON with `"converged": false` under `--json`); 2 an error (bad
 /// input, invalid specification).
 pub fn run(args: &Args) -> CmdResult {
-    if let Some(path) = super::direct::direct_path(&args.trim) {
-        return super::direct::trim(&args.trim, &path, args.json);
+    if let Some(which) = super::direct::direct_path(&args.trim) {
+        return super::direct::trim(&args.trim, &which, args.json);
     }
     let ac = args.trim.aircraft()?;
     let r = args.trim.run_trim(&ac)?;

@@ -17,6 +17,7 @@
 
 pub mod analysis;
 pub mod case;
+pub mod level;
 pub mod lyapunov;
 pub mod plots;
 pub mod state_box;
