@@ -50,7 +50,7 @@ fn check_flags(args: &TrimArgs) -> Result<(), Box<dyn std::error::Error>> {
 /// The derivative model of `--geometry path` at the trim's Mach and altitude, level flight.
 fn geometry_model(
     args: &TrimArgs,
-    path: &PathBuf,
+    path: &std::path::Path,
 ) -> Result<DerivativeModel, Box<dyn std::error::Error>> {
     use aerostab::geometry::{self, Method};
     let method = match args.model.method.as_str() {
