@@ -13,6 +13,7 @@
 //! Everything is on fixed-size nalgebra matrices: no heap allocation per trim.
 
 pub mod general;
+pub mod sideslip_model;
 
 use crate::eom::{self, ix, Frozen, State, State8, ThrustSetting};
 use crate::model::engine::{throttle_for_power, throttle_gearing};
