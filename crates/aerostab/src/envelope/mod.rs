@@ -9,13 +9,16 @@
 //! `summary.json` and the maps ([`maps`]).
 //!
 //! The physics of a point lives behind [`point::PointSolver`]: [`analytic::AnalyticAircraft`]
-//! is a closed-form test aircraft, [`f16`] the nonlinear F-16 pipeline.
+//! is a closed-form test aircraft, [`nonlinear`] the tabulated-model (F-16) pipeline and
+//! [`model_solver`] the same analyses for any [`crate::flight_model::FlightModel`] (JSBSim
+//! files evaluated directly).
 
 pub mod analytic;
 pub mod bench;
 pub mod contour;
 pub mod grid;
 pub mod maps;
+pub mod model_solver;
 pub mod nonlinear;
 pub mod output;
 pub mod point;

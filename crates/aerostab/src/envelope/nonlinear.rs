@@ -63,7 +63,7 @@ pub struct NonlinearSolver<'a> {
     weight: f64,
 }
 
-fn reason_of(u: &Untrimmable) -> UntrimReason {
+pub(crate) fn reason_of(u: &Untrimmable) -> UntrimReason {
     match u {
         Untrimmable::ControlLimit { .. } => UntrimReason::ControlLimit,
         Untrimmable::NoConvergence { .. } => UntrimReason::NoConvergence,

@@ -43,10 +43,11 @@
 //! falsi, Illinois variant) so that the model gives T; otherwise the throttle is left at the
 //! nearer limit, [`ModelSideslipTrim::thrust_exceeds_max`] or
 //! [`ModelSideslipTrim::thrust_below_idle`] is set (paper 000's method has no thrust limit, so
-//! this is reported beside the trim, not as untrimmable) and
-//! [`ModelSideslipTrim::extra_thrust`] is the thrust missing along the line.
-//! [`ThrustApplied`] is the model with that extra thrust: the trim is an equilibrium of its
-//! nonlinear equations ([`crate::dynamics::state_rates`]).
+//! this is reported beside the trim, not as untrimmable) and the thrust needed is applied as a
+//! fixed force along the line instead of the engine's ([`ModelSideslipTrim::fixed_thrust`],
+//! as the F-16 path's `ThrustSetting::Fixed`). [`ThrustApplied`] is the model with that
+//! thrust: the trim is an equilibrium of its nonlinear equations
+//! ([`crate::dynamics::state_rates`]).
 //!
 //! Untrimmable reasons are those of [`super::trim_sideslip`]: a converged solution beyond a
 //! control limit ([`LimitBasis::Solution`]) or a divergence beyond 2 rad
@@ -139,8 +140,12 @@ pub struct ModelSideslipTrim {
     /// The thrust is below the model's idle thrust.
     pub thrust_below_idle: bool,
     /// Thrust needed minus thrust the model gives at [`ModelSideslipTrim::controls`], N (≈ 0
-    /// when the throttle is solved): what [`ThrustApplied`] adds along the line.
+    /// when the throttle is solved).
     pub extra_thrust: f64,
+    /// When the model cannot give the thrust (no throttle, or beyond its range): the thrust
+    /// needed, N, which [`ThrustApplied`] puts along the line in place of the engine's (held
+    /// fixed, independent of speed). `None`: the engine gives it at the solved throttle.
+    pub fixed_thrust: Option<f64>,
     /// Newton iterations on the moment equations, summed over the speed passes.
     pub iterations: usize,
     /// Passes of the eq. (12) speed fixed point.
@@ -196,11 +201,12 @@ impl ModelSideslipTrim {
         }
     }
 
-    /// `model` with this trim's [`ModelSideslipTrim::extra_thrust`] added along its thrust line.
+    /// `model` with this trim's thrust ([`ModelSideslipTrim::fixed_thrust`] in place of the
+    /// engine's when the engine cannot give it).
     pub fn with_thrust<'a, M: FlightModel + ?Sized>(&self, model: &'a M) -> ThrustApplied<'a, M> {
         ThrustApplied {
             model,
-            extra: self.extra_thrust,
+            fixed: self.fixed_thrust,
             line: self.thrust_line,
         }
     }
@@ -231,16 +237,16 @@ impl ModelSideslipOutcome {
     }
 }
 
-/// A [`FlightModel`] with a fixed extra thrust `extra` (N) along `line` added to its forces
-/// and moments (F += extra·e, M += extra·m; the reported thrust grows by `extra`): the thrust
-/// a steady-sideslip trim needs beyond what the engine gives. Everything else is the inner
-/// model's.
+/// A [`FlightModel`] whose thrust is, when `fixed` is `Some(T)`, the constant T (N) along
+/// `line` in place of the engine's: F += (T − T_engine)·e, M += (T − T_engine)·m, reported
+/// thrust T — the thrust a steady-sideslip trim needs when the engine cannot give it. With
+/// `None` it is the inner model unchanged.
 #[derive(Debug, Clone, Copy)]
 pub struct ThrustApplied<'a, M: FlightModel + ?Sized> {
     /// The model.
     pub model: &'a M,
-    /// Extra thrust, N.
-    pub extra: f64,
+    /// Fixed thrust replacing the engine's, N.
+    pub fixed: Option<f64>,
     /// Its line.
     pub line: ThrustLine,
 }
@@ -284,12 +290,13 @@ impl<M: FlightModel + ?Sized> FlightModel for ThrustApplied<'_, M> {
         held: &[f64],
     ) -> Result<ForcesMoments> {
         let mut fm = self.model.evaluate(condition, controls, held)?;
-        if self.extra != 0.0 {
+        if let Some(t) = self.fixed {
+            let extra = t - fm.thrust;
             for k in 0..3 {
-                fm.force[k] += self.extra * self.line.force[k];
-                fm.moment[k] += self.extra * self.line.moment[k];
+                fm.force[k] += extra * self.line.force[k];
+                fm.moment[k] += extra * self.line.moment[k];
             }
-            fm.thrust += self.extra;
+            fm.thrust = t;
         }
         Ok(fm)
     }
@@ -633,10 +640,12 @@ pub fn trim_sideslip_model<M: FlightModel + ?Sized>(
     {
         match model.control_index(*role) {
             Some(i) => surfaces[k] = i,
-            None => return bad(format!(
+            None => {
+                return bad(format!(
                 "{} has no {role:?} control; paper 000's trim solves elevator, aileron and rudder",
                 model.name()
-            )),
+            ))
+            }
         }
     }
     let v = model.validity();
@@ -839,6 +848,7 @@ pub fn trim_sideslip_model<M: FlightModel + ?Sized>(
         thrust_exceeds_max: exceeds,
         thrust_below_idle: below,
         extra_thrust: thrust - given,
+        fixed_thrust: throttle.is_none().then_some(thrust),
         iterations,
         speed_iterations,
         residual_norm,
