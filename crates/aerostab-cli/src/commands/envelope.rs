@@ -5,6 +5,7 @@
 use super::CmdResult;
 use crate::values::{self, Quantity};
 use aerostab::criteria::CriteriaOptions;
+use aerostab::envelope::model_solver::{ModelSolver, ModelSolverOptions};
 use aerostab::envelope::nonlinear::{ControlMode, NonlinearOptions, NonlinearSolver};
 use aerostab::envelope::{self, Axis, Grid, PointSolver, RunReport, RunSpec, SweepOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -18,7 +19,9 @@ pub struct Args {
     /// Embedded aircraft: `f16` (Stevens & Lewis F-16) or `analytic` (closed-form test aircraft).
     #[arg(long, default_value = "f16", conflicts_with = "model")]
     pub aircraft: String,
-    /// Aircraft model file (aerostab TOML) instead of an embedded aircraft.
+    /// Aircraft model file instead of an embedded aircraft: aerostab TOML, or a JSBSim XML
+    /// file, which the trimmed envelope evaluates directly at every point's own Mach and q̄
+    /// (with `--controls fixed:…` a JSBSim file is still sampled at one Mach, with a warning).
     #[arg(long, value_name = "FILE")]
     pub model: Option<PathBuf>,
     /// Angle-of-attack grid, degrees: start:stop:step (inclusive) or a single value.
@@ -222,6 +225,20 @@ pub fn run(args: &Args) -> CmdResult {
             };
             (run_with_progress(&ac, &grid, &spec)?, conditions)
         }
+        (Some(path), _)
+            if aerostab::model::Aircraft::is_jsbsim_file(path) && controls == Controls::Trimmed =>
+        {
+            if weight.is_some() || args.xcg.is_some() {
+                return Err(format!(
+                    "--weight and --xcg are not available with the JSBSim file {}: its mass \
+                     balance gives the weight and the centre of gravity (the trimmed envelope \
+                     evaluates the file directly)",
+                    path.display()
+                )
+                .into());
+            }
+            run_flight_model(args, &grid, path, altitude, options, sweep)?
+        }
         (model, name) if model.is_some() || name == "f16" => {
             let mut ac = match model {
                 Some(path) => {
@@ -328,6 +345,73 @@ pub fn run(args: &Args) -> CmdResult {
     };
     print_report(&grid, &report, &conditions);
     Ok(())
+}
+
+/// The trimmed envelope of a JSBSim file evaluated directly: [`ModelSolver`] on
+/// [`aerostab::jsbsim::JsbsimAircraft`] — every point trimmed at its own speed, Mach and q̄,
+/// no sampling at one Mach. Returns the report and the conditions line.
+fn run_flight_model(
+    args: &Args,
+    grid: &Grid,
+    path: &std::path::Path,
+    altitude: f64,
+    options: serde_json::Value,
+    sweep: SweepOptions,
+) -> Result<(RunReport, String), Box<dyn std::error::Error>> {
+    use aerostab::flight_model::FlightModel;
+    let model = aerostab::jsbsim::JsbsimAircraft::load(path)?;
+    let opts = ModelSolverOptions {
+        theta: args.theta.to_radians(),
+        altitude,
+        criteria: CriteriaOptions {
+            sas_static_margin: args.sas_static_margin,
+            ..Default::default()
+        },
+    };
+    let solver = ModelSolver::new(model, opts)?;
+    let m = solver.model();
+    let mp = m.mass_properties();
+    let r = m.reference();
+    let mut conditions = format!(
+        "{}, h = {altitude:.0} m, θ = {}°, W = {:.1} kN, controls trimmed",
+        m.name(),
+        args.theta,
+        solver.weight() / 1000.0,
+    );
+    if let Some(sm) = args.sas_static_margin {
+        conditions.push_str(&format!(", SAS static margin {sm}"));
+    }
+    let validity = m.validity();
+    let spec = RunSpec {
+        out_dir: args.out.clone(),
+        conditions: conditions.clone(),
+        model: serde_json::json!({
+            "name": m.name(),
+            "source": m.source(),
+            "file": path.display().to_string(),
+            "evaluation": "JSBSim file evaluated directly at each point's own Mach and dynamic pressure (no sampling)",
+            "notes": validity.notes,
+            "mass_kg": mp.mass,
+            "ixx_kgm2": mp.ixx,
+            "iyy_kgm2": mp.iyy,
+            "izz_kgm2": mp.izz,
+            "ixz_kgm2": mp.ixz,
+            "wing_area_m2": r.area,
+            "span_m": r.span,
+            "chord_m": r.chord,
+            "weight_n": solver.weight(),
+            "altitude_m": altitude,
+            "density_kg_m3": solver.air().density,
+            "speed_of_sound_m_s": solver.air().speed_of_sound,
+        }),
+        options,
+        sweep,
+        maps: !args.no_maps,
+    };
+    for n in &validity.notes {
+        eprintln!("note: {n}");
+    }
+    Ok((run_with_progress(&solver, grid, &spec)?, conditions))
 }
 
 /// Prints the counts, the agreement table and the files of a run.
