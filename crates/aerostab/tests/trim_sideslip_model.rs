@@ -9,6 +9,9 @@
 //! - at every one of those trims, the nonlinear 6-DOF equations (`dynamics::state_rates` of
 //!   the model with the trim's controls, held states and thrust) give accelerations
 //!   V̇/V, α̇, β̇, ṗ, q̇, ṙ below 1e-8 — the force equations, not only what Newton drove to zero;
+//! - on the F-16 with a Prandtl–Glauert factor on its side and normal forces and moments
+//!   (coefficients depending on Mach), the eq. 12 speed fixed point takes several passes and
+//!   ends at a 6-DOF equilibrium (1e-8) whose W = q̄ S C_W holds at its own q̄ (2e-9);
 //! - on the JSBSim f16.xml (evaluated directly, Mach- and q̄-dependent) points at 3000 m
 //!   converge through the eq. 12 speed fixed point and satisfy the same 6-DOF check to 1e-8.
 //!
@@ -195,4 +198,82 @@ fn jsbsim_f16_converges_and_is_an_equilibrium() {
         }
     }
     assert!(trimmed >= 3, "only {trimmed} of 4 points trimmed");
+}
+
+/// The F-16 with Prandtl–Glauert compressibility on its side force, normal force and
+/// moments (× 1/√(1 − M²)): a model whose coefficients depend on the speed, so eq. 12 is a
+/// genuine fixed point.
+struct Compressible(TabulatedModel);
+
+impl FlightModel for Compressible {
+    fn name(&self) -> &str {
+        "F-16 with Prandtl-Glauert factor (test)"
+    }
+    fn source(&self) -> &str {
+        "test"
+    }
+    fn mass_properties(&self) -> aerostab::flight_model::MassProperties {
+        self.0.mass_properties()
+    }
+    fn reference(&self) -> aerostab::flight_model::ReferenceGeometry {
+        self.0.reference()
+    }
+    fn gravity(&self) -> f64 {
+        self.0.gravity()
+    }
+    fn air(&self, altitude: f64) -> aerostab::Result<aerostab::flight_model::AirData> {
+        self.0.air(altitude)
+    }
+    fn controls(&self) -> &[aerostab::flight_model::ControlInput] {
+        self.0.controls()
+    }
+    fn held_states(&self) -> &[aerostab::flight_model::HeldState] {
+        self.0.held_states()
+    }
+    fn steady_held(
+        &self,
+        c: &aerostab::flight_model::FlightCondition,
+        u: &[f64],
+    ) -> [f64; aerostab::flight_model::MAX_HELD] {
+        self.0.steady_held(c, u)
+    }
+    fn validity(&self) -> aerostab::flight_model::Validity {
+        self.0.validity()
+    }
+    fn evaluate(
+        &self,
+        c: &aerostab::flight_model::FlightCondition,
+        u: &[f64],
+        h: &[f64],
+    ) -> aerostab::Result<aerostab::flight_model::ForcesMoments> {
+        let mut fm = self.0.evaluate(c, u, h)?;
+        let k = 1.0 / (1.0 - c.mach * c.mach).max(0.05).sqrt();
+        fm.force[1] *= k;
+        fm.force[2] *= k;
+        for m in &mut fm.moment {
+            *m *= k;
+        }
+        Ok(fm)
+    }
+}
+
+#[test]
+fn speed_dependent_coefficients_iterate_eq12_to_an_equilibrium() {
+    let model = Compressible(TabulatedModel::f16());
+    for (a, b) in [(3.0, 0.0), (5.0, 3.0), (10.0, 5.0)] {
+        let s = spec(a, b, 0.0);
+        let ModelSideslipOutcome::Trimmed(t) = trim_sideslip_model(&model, &s, None) else {
+            panic!("untrimmable at {a}/{b}");
+        };
+        let w = worst_acceleration(&model, &t);
+        // Eq. 12 at the solution's own Mach: W = q̄ S C_W with C_W from the forces there.
+        let cw = t.weight / (t.dynamic_pressure * model.reference().area);
+        eprintln!(
+            "compressible F-16 α {a}° β {b}°: V {:.6} m/s Mach {:.4}, {} speed passes, C_W {cw:.6} vs {:.6}, worst acceleration {w:.2e}",
+            t.speed, t.mach, t.speed_iterations, t.weight_coefficient
+        );
+        assert!(t.speed_iterations > 3, "{} passes", t.speed_iterations);
+        assert!(rel(cw, t.weight_coefficient) < 2e-9);
+        assert!(w < 1e-8, "{a}/{b}: worst acceleration {w:e}");
+    }
 }
