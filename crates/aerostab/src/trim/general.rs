@@ -337,8 +337,8 @@ pub fn trim_model<M: FlightModel + ?Sized>(
     };
     let n = pb.unknowns.len();
     let clamp = |z: &mut [f64]| {
-        for k in 0..n {
-            z[k] = z[k].clamp(pb.lo[k], pb.hi[k]);
+        for ((zk, lo), hi) in z.iter_mut().zip(&pb.lo).zip(&pb.hi).take(n) {
+            *zk = zk.clamp(*lo, *hi);
         }
     };
     let mut z = match warm_start {
@@ -425,7 +425,7 @@ pub fn trim_model<M: FlightModel + ?Sized>(
         }
     }
     let residual_norm = r.norm();
-    if !(r.amax() <= 1e-8) {
+    if r.amax().is_nan() || r.amax() > 1e-8 {
         for (k, w) in pb.unknowns.iter().enumerate() {
             let surface = match *w {
                 Unknown::Throttle => Surface::Throttle,
@@ -468,7 +468,7 @@ pub fn trim_model<M: FlightModel + ?Sized>(
         .fold(0.0f64, |a, b| a.max(b.abs())),
         Err(_) => f64::NAN,
     };
-    if !(worst <= 1e-6) {
+    if worst.is_nan() || worst > 1e-6 {
         return ModelTrimOutcome::Untrimmable {
             reason: Untrimmable::NoConvergence {
                 residual_norm: worst,

@@ -213,6 +213,9 @@ impl ModelSideslipTrim {
 }
 
 /// Outcome of [`trim_sideslip_model`].
+// The trimmed variant is large (control and held-state vectors inline); it is produced once
+// per point and moved on as the neighbour's warm start, so boxing would only add a move.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum ModelSideslipOutcome {
@@ -382,7 +385,7 @@ impl<M: FlightModel + ?Sized> Eval<'_, M> {
         };
         self.set_throttle(lo);
         let dt = b.thrust - a.thrust;
-        if !(dt.abs() > 1e-9 * (1.0 + b.thrust.abs().max(a.thrust.abs()))) {
+        if dt.is_nan() || dt.abs() <= 1e-9 * (1.0 + b.thrust.abs().max(a.thrust.abs())) {
             return (ThrustLine::BODY_X, None);
         }
         let per =
@@ -700,7 +703,7 @@ pub fn trim_sideslip_model<M: FlightModel + ?Sized>(
             qsc: cond.dynamic_pressure * area * rg.chord,
         };
         let (line, _) = ev.thrust_line(&cond);
-        if !(line.force[0] > 0.1) {
+        if line.force[0].is_nan() || line.force[0] <= 0.1 {
             return bad(format!(
                 "{}: the thrust line points {:?} (body axes); eq. 11 needs a forward component",
                 model.name(),
@@ -784,8 +787,8 @@ pub fn trim_sideslip_model<M: FlightModel + ?Sized>(
     let cond = FlightCondition::steady(air, speed, spec.alpha, spec.beta);
     let qbar = cond.dynamic_pressure;
     let thrust = p.ct * qbar * area;
-    for k in 0..3 {
-        ev.u[surfaces[k]] = p.s[k];
+    for (&i, &v) in surfaces.iter().zip(p.s.iter()) {
+        ev.u[i] = v;
     }
     let (line_here, range) = ev.thrust_line(&cond);
     // The line is a property of the engines' installation; at the final speed it is the one
