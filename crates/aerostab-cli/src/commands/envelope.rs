@@ -22,8 +22,20 @@ pub struct Args {
     /// Aircraft model file instead of an embedded aircraft: aerostab TOML, or a JSBSim XML
     /// file, which the trimmed envelope evaluates directly at every point's own Mach and q̄
     /// (with `--controls fixed:…` a JSBSim file is still sampled at one Mach, with a warning).
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "geometry")]
     pub model: Option<PathBuf>,
+    /// An aircraft geometry (geometry TOML or AVL `.avl`): its derivatives, estimated at
+    /// `--geometry-mach` and the envelope's altitude in level flight, flown as linear
+    /// aerodynamics about that condition (paper 001's aircraft through paper 000's analysis;
+    /// the validity range is printed and written to summary.json).
+    #[arg(long, value_name = "FILE", requires = "geometry_mach")]
+    pub geometry: Option<PathBuf>,
+    /// Mach number of the --geometry reference condition.
+    #[arg(long, value_name = "MACH")]
+    pub geometry_mach: Option<f64>,
+    /// Estimation method for --geometry: vlm (vortex lattice) or datcom.
+    #[arg(long, default_value = "vlm")]
+    pub method: String,
     /// Angle-of-attack grid, degrees: start:stop:step (inclusive) or a single value.
     #[arg(long, default_value = "0:45:0.5", allow_hyphen_values = true)]
     pub alpha: String,
@@ -225,6 +237,31 @@ pub fn run(args: &Args) -> CmdResult {
             };
             (run_with_progress(&ac, &grid, &spec)?, conditions)
         }
+        (None, _) if args.geometry.is_some() => {
+            let path = args.geometry.as_ref().ok_or("--geometry FILE")?;
+            if weight.is_some() || args.xcg.is_some() || controls != Controls::Trimmed {
+                return Err("--weight, --xcg and --controls fixed:… are not available with --geometry: the geometry file gives the mass and the centre of gravity".into());
+            }
+            let method = match args.method.as_str() {
+                "vlm" => aerostab::geometry::Method::Vlm,
+                "datcom" => aerostab::geometry::Method::Datcom,
+                other => return Err(format!("--method `{other}`: expected vlm or datcom").into()),
+            };
+            let mach = args
+                .geometry_mach
+                .ok_or("--geometry needs --geometry-mach")?;
+            let geom = aerostab::geometry::read(path)?;
+            let (lm, a0) =
+                aerostab::wfm::level::geometry_linear_model(&geom, mach, altitude, None, method)?;
+            eprintln!(
+                "derivatives of {} estimated at Mach {mach}, {altitude:.0} m, level-flight alpha {:.3} deg ({})",
+                path.display(),
+                a0.to_degrees(),
+                method.name()
+            );
+            let model = aerostab::linear::DerivativeModel::new(lm)?;
+            run_flight_model(args, &grid, model, path, "stability derivatives estimated from the geometry, flown as linear aerodynamics about the reference condition", altitude, options, sweep)?
+        }
         (Some(path), _)
             if aerostab::model::Aircraft::is_jsbsim_file(path) && controls == Controls::Trimmed =>
         {
@@ -237,7 +274,8 @@ pub fn run(args: &Args) -> CmdResult {
                 )
                 .into());
             }
-            run_flight_model(args, &grid, path, altitude, options, sweep)?
+            let model = aerostab::jsbsim::JsbsimAircraft::load(path)?;
+            run_flight_model(args, &grid, model, path, "JSBSim file evaluated directly at each point's own Mach and dynamic pressure (no sampling)", altitude, options, sweep)?
         }
         (model, name) if model.is_some() || name == "f16" => {
             let mut ac = match model {
@@ -347,19 +385,21 @@ pub fn run(args: &Args) -> CmdResult {
     Ok(())
 }
 
-/// The trimmed envelope of a JSBSim file evaluated directly: [`ModelSolver`] on
-/// [`aerostab::jsbsim::JsbsimAircraft`] — every point trimmed at its own speed, Mach and q̄,
-/// no sampling at one Mach. Returns the report and the conditions line.
-fn run_flight_model(
+/// The trimmed envelope of a flight model (a JSBSim file evaluated directly, a geometry's
+/// derivative model): [`ModelSolver`] — every point trimmed at its own speed, Mach and q̄.
+/// `evaluation` says how the model is evaluated (written to summary.json). Returns the report
+/// and the conditions line.
+#[allow(clippy::too_many_arguments)]
+fn run_flight_model<M: aerostab::flight_model::FlightModel>(
     args: &Args,
     grid: &Grid,
+    model: M,
     path: &std::path::Path,
+    evaluation: &str,
     altitude: f64,
     options: serde_json::Value,
     sweep: SweepOptions,
 ) -> Result<(RunReport, String), Box<dyn std::error::Error>> {
-    use aerostab::flight_model::FlightModel;
-    let model = aerostab::jsbsim::JsbsimAircraft::load(path)?;
     let opts = ModelSolverOptions {
         theta: args.theta.to_radians(),
         altitude,
@@ -389,8 +429,13 @@ fn run_flight_model(
             "name": m.name(),
             "source": m.source(),
             "file": path.display().to_string(),
-            "evaluation": "JSBSim file evaluated directly at each point's own Mach and dynamic pressure (no sampling)",
+            "evaluation": evaluation,
             "notes": validity.notes,
+            "validity": {
+                "alpha_deg": [validity.alpha.0.to_degrees(), validity.alpha.1.to_degrees()],
+                "beta_deg": [validity.beta.0.to_degrees(), validity.beta.1.to_degrees()],
+                "mach": validity.mach.map(|(a, b)| [a, b]),
+            },
             "mass_kg": mp.mass,
             "ixx_kgm2": mp.ixx,
             "iyy_kgm2": mp.iyy,

@@ -74,12 +74,17 @@ impl JsbsimAircraft {
     pub fn load(path: impl AsRef<Path>) -> Result<JsbsimAircraft> {
         let path = path.as_ref();
         let model = JsbsimModel::load(path)?;
+        let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let limits = super::surface_limits::surface_limits(&text);
         let plant = if model.thrust_lines.is_empty() {
             Err(Error::invalid("propulsion", "no engines"))
         } else {
             super::engine::load_powerplant(path)
         };
-        match plant {
+        let mut m = match plant {
             Ok(p) if p.engines.len() == model.thrust_lines.len() => {
                 JsbsimAircraft::with_engines(model, p)
             }
@@ -98,6 +103,30 @@ impl JsbsimAircraft {
                 m.notes.push(format!("engine models not evaluated: {e}"));
                 Ok(m)
             }
+        }?;
+        m.apply_limits(&limits);
+        Ok(m)
+    }
+
+    /// Sets the limits of the surface controls to `limits` (rad, from the file's flight-control
+    /// system, [`super::surface_limits`]); surfaces without a limit there keep ±1.5 rad, named
+    /// in the validity notes.
+    pub fn apply_limits(&mut self, limits: &std::collections::HashMap<String, (f64, f64)>) {
+        let mut unlimited = Vec::new();
+        for c in self.controls.iter_mut().take(self.n_aero) {
+            if let Some(&(lo, hi)) = limits.get(&c.name) {
+                c.min = lo;
+                c.max = hi;
+                c.default = c.default.clamp(lo, hi);
+            } else if c.role != ControlRole::Other {
+                unlimited.push(c.name.clone());
+            }
+        }
+        if !unlimited.is_empty() {
+            self.notes.push(format!(
+                "no deflection limit found in the flight-control system for {}: ±1.5 rad (or unbounded for inputs without a unit) assumed",
+                unlimited.join(", ")
+            ));
         }
     }
 

@@ -28,6 +28,7 @@ pub mod mass_balance;
 pub mod metrics;
 pub mod properties;
 pub mod propulsion;
+pub mod surface_limits;
 pub mod table;
 pub mod trim;
 pub mod units;
