@@ -144,3 +144,72 @@ fn jsbsim_f16_envelope_is_evaluated_directly() {
         trimmed
     );
 }
+
+/// `aerostab envelope --geometry` (paper 001's Hawker 800XP from its geometry, through paper
+/// 000's analysis): derivatives estimated at Mach 0.4, 3000 m in level flight and flown as
+/// linear aerodynamics. Checks: the validity range (α0 ± 10°, |β| ≤ 10°, Mach ± 0.15) is
+/// written to summary.json and no trimmed row lies outside it; every trimmed row's q̄ is ½ρV²
+/// of ISA 1976 at 3000 m (1e-9); and every trimmed point is stable by eigenvalues — paper 001
+/// reports the aircraft stable at Mach 0.4, 3000 m (its Table of cases).
+#[test]
+fn hawker_envelope_from_geometry() {
+    let out = std::env::temp_dir().join(format!("aerostab-envelope-hawker-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let geom = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/hawker800xp.toml"
+    );
+    let (code, stdout, stderr) = run(&[
+        "envelope",
+        "--geometry",
+        geom,
+        "--geometry-mach",
+        "0.4",
+        "--alpha",
+        "0:12:2",
+        "--beta",
+        "0:8:4",
+        "--altitude",
+        "3000",
+        "--no-maps",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("linear aerodynamics"),
+        "validity note printed: {stderr}"
+    );
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let v = &summary["model"]["validity"];
+    let (alo, ahi) = (
+        v["alpha_deg"][0].as_f64().unwrap(),
+        v["alpha_deg"][1].as_f64().unwrap(),
+    );
+    assert!((ahi - alo - 20.0).abs() < 1e-9, "{v}");
+    let t = 288.15 - 0.0065 * 3000.0;
+    let rho = 101_325.0 * (t / 288.15f64).powf(9.80665 / (287.05287 * 0.0065)) / (287.05287 * t);
+    let rows = read_csv(&std::fs::read_to_string(out.join("envelope.csv")).unwrap());
+    let mut trimmed = 0;
+    for row in &rows {
+        if row["status"] != "trimmed" {
+            continue;
+        }
+        trimmed += 1;
+        let a = num(row, "alpha_deg");
+        assert!(
+            a >= alo - 1e-9 && a <= ahi + 1e-9,
+            "trimmed outside validity: {row:?}"
+        );
+        let (vv, q) = (num(row, "speed_m_s"), num(row, "qbar_pa"));
+        assert!((q - 0.5 * rho * vv * vv).abs() <= 1e-9 * q, "{row:?}");
+        assert_eq!(
+            row["eig_stable"], "true",
+            "paper 001: stable at Mach 0.4, 3 km: {row:?}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    eprintln!("{stdout}");
+    assert!(trimmed >= 10, "{trimmed} trimmed of {}", rows.len());
+}
