@@ -4,9 +4,10 @@
 //! determinism test meaningful), control limits, a data range in α, and a toy eigen-structure
 //! whose dominant real parts are known in closed form.
 //!
-//! Trim follows paper 000 eqs 4–13: δe from Cm = 0 (Newton from the warm start), δa, δr from
-//! the 2×2 linear system (5)–(6), φ = atan(Cy/Cz) (10), C_W = −Cz/(cos φ cos θ) (13),
-//! V = √(2W/(ρ S C_W)) (12), C_T = −Cx + C_W sin θ (11). The "linearisation" is a
+//! The aircraft is a [`FlightModel`] (forces q̄S·C from the closed-form coefficients) and is
+//! trimmed by the generic paper 000 steady-sideslip trim
+//! ([`crate::trim::sideslip_model::trim_sideslip_model`], eqs 4–13, warm-started from the
+//! neighbour): no private trim. The "linearisation" is a
 //! block-diagonal 8×8 with four oscillatory modes of real parts
 //! σ_sp = −1 − 10·SM_eff, σ_ph = −0.02, σ_dr = −0.8·Cn_β,dyn + 0.004·β_deg, σ_rs = −0.5 + 0.1·α;
 //! it is a plumbing test model, not an aeroplane.
@@ -14,6 +15,12 @@
 use super::point::{EigenVerdict, Equilibrium, PointResult, PointSolver, TrimStatus, UntrimReason};
 use crate::criteria::{static_criteria, CriteriaOptions, MomentScale, StaticCoefficients};
 use crate::error::{Error, Result};
+use crate::flight_model::{
+    AirData, ControlInput, ControlRole, FlightCondition, FlightModel, ForcesMoments,
+    MassProperties, ReferenceGeometry, Validity,
+};
+use crate::trim::sideslip_model::{trim_sideslip_model, ModelSideslipOutcome, ModelSideslipTrim};
+use crate::trim::SideslipSpec;
 use nalgebra::SMatrix;
 
 /// The analytic test aircraft (SI, per radian).
@@ -71,13 +78,107 @@ fn coeffs(alpha: f64, beta: f64, de: f64, da: f64, dr: f64) -> (StaticCoefficien
     (StaticCoefficients { cl, cm, cn, c_lift }, cx, cy, cz)
 }
 
+/// The three surfaces (rad, ±1.5 rad: the aircraft's own limits are checked on the trim).
+fn analytic_controls() -> &'static [ControlInput] {
+    static C: std::sync::OnceLock<Vec<ControlInput>> = std::sync::OnceLock::new();
+    C.get_or_init(|| {
+        [
+            ("elevator", ControlRole::Elevator),
+            ("aileron", ControlRole::Aileron),
+            ("rudder", ControlRole::Rudder),
+        ]
+        .iter()
+        .map(|(n, role)| ControlInput {
+            name: (*n).into(),
+            unit: "rad".into(),
+            min: -1.5,
+            max: 1.5,
+            default: 0.0,
+            role: *role,
+        })
+        .collect()
+    })
+}
+
+impl FlightModel for AnalyticAircraft {
+    fn name(&self) -> &str {
+        "analytic test aircraft"
+    }
+    fn source(&self) -> &str {
+        "aerostab::envelope::analytic (closed-form coefficients, a plumbing test model)"
+    }
+    fn mass_properties(&self) -> MassProperties {
+        MassProperties {
+            mass: self.weight / crate::units::G0,
+            ixx: self.scale.ixx,
+            iyy: self.scale.iyy,
+            izz: self.scale.izz,
+            ixz: 0.0,
+        }
+    }
+    fn reference(&self) -> ReferenceGeometry {
+        ReferenceGeometry {
+            area: self.scale.s,
+            span: self.scale.b,
+            chord: self.scale.cbar,
+        }
+    }
+    fn gravity(&self) -> f64 {
+        crate::units::G0
+    }
+    /// The model's fixed density at every altitude (speed of sound, pressure and temperature
+    /// of ISA sea level).
+    fn air(&self, altitude: f64) -> Result<AirData> {
+        Ok(AirData {
+            altitude,
+            density: self.rho,
+            speed_of_sound: 340.294,
+            pressure: 101_325.0,
+            temperature: 288.15,
+        })
+    }
+    fn controls(&self) -> &[ControlInput] {
+        analytic_controls()
+    }
+    fn validity(&self) -> Validity {
+        Validity {
+            alpha: (-self.alpha_max, self.alpha_max),
+            beta: (-1.5, 1.5),
+            mach: None,
+            notes: vec![],
+        }
+    }
+    fn evaluate(&self, c: &FlightCondition, u: &[f64], _held: &[f64]) -> Result<ForcesMoments> {
+        let [de, da, dr] = match u {
+            [e, a, r] => [*e, *a, *r],
+            _ => {
+                return Err(Error::invalid(
+                    "controls",
+                    "the analytic aircraft has 3 controls",
+                ))
+            }
+        };
+        let (k, cx, cy, cz) = coeffs(c.alpha, c.beta, de, da, dr);
+        let qs = c.dynamic_pressure * self.scale.s;
+        Ok(ForcesMoments {
+            force: [qs * cx, qs * cy, qs * cz],
+            moment: [
+                qs * self.scale.b * k.cl,
+                qs * self.scale.cbar * k.cm,
+                qs * self.scale.b * k.cn,
+            ],
+            ..Default::default()
+        })
+    }
+}
+
 impl AnalyticAircraft {
     fn trim(
         &self,
         alpha: f64,
         beta: f64,
-        warm: Option<&[f64; 3]>,
-    ) -> std::result::Result<Equilibrium, (UntrimReason, String)> {
+        warm: Option<&ModelSideslipTrim>,
+    ) -> std::result::Result<(Equilibrium, ModelSideslipTrim), (UntrimReason, String)> {
         if alpha > self.alpha_max || alpha < -self.alpha_max {
             return Err((
                 UntrimReason::OutsideData,
@@ -88,35 +189,23 @@ impl AnalyticAircraft {
                 ),
             ));
         }
-        // Elevator: Newton on Cm(de) = 0 from the warm start.
-        let mut de = warm.map_or(0.0, |w| w[0]);
-        let mut converged = false;
-        for _ in 0..50 {
-            let (c, ..) = coeffs(alpha, beta, de, 0.0, 0.0);
-            let d = -0.6 - 0.9 * de * de;
-            let step = c.cm / d;
-            de -= step;
-            if step.abs() < 1e-13 {
-                converged = true;
-                break;
+        let spec = SideslipSpec {
+            alpha,
+            beta,
+            theta: self.theta,
+            altitude: 0.0,
+            weight: Some(self.weight),
+        };
+        let t = match trim_sideslip_model(self, &spec, warm) {
+            ModelSideslipOutcome::Trimmed(t) => t,
+            ModelSideslipOutcome::Untrimmable { reason, .. } => {
+                return Err((super::nonlinear::reason_of(&reason), reason.to_string()))
             }
-        }
-        if !converged || !de.is_finite() {
-            return Err((
-                UntrimReason::NoConvergence,
-                "elevator Newton iteration did not converge".into(),
-            ));
-        }
-        // Aileron, rudder: linear 2x2 (eqs 8-9).
-        let (c0, ..) = coeffs(alpha, beta, de, 0.0, 0.0);
-        let (la, lr, na, nr) = (-0.06, 0.01, -0.004, -0.07);
-        let det = la * nr - lr * na;
-        let da = (-c0.cl * nr + lr * c0.cn) / det;
-        let dr = (-la * c0.cn + na * c0.cl) / det;
+        };
         for (name, v, lim) in [
-            ("elevator", de, self.limits[0]),
-            ("aileron", da, self.limits[1]),
-            ("rudder", dr, self.limits[2]),
+            ("elevator", t.elevator, self.limits[0]),
+            ("aileron", t.aileron, self.limits[1]),
+            ("rudder", t.rudder, self.limits[2]),
         ] {
             if v.abs() > lim {
                 return Err((
@@ -129,26 +218,16 @@ impl AnalyticAircraft {
                 ));
             }
         }
-        let (_, cx, cy, cz) = coeffs(alpha, beta, de, da, dr);
-        let phi = (cy / cz).atan();
-        let cw = -cz / (phi.cos() * self.theta.cos());
-        if cw.is_nan() || cw <= 0.0 {
-            return Err((
-                UntrimReason::NoLift,
-                format!("C_W = {cw:.4} is not positive"),
-            ));
-        }
-        let qbar = self.weight / (self.scale.s * cw);
-        let speed = (2.0 * qbar / self.rho).sqrt();
-        Ok(Equilibrium {
-            elevator: de,
-            aileron: da,
-            rudder: dr,
-            phi,
-            speed,
-            thrust_coefficient: -cx + cw * self.theta.sin(),
-            qbar,
-        })
+        let eq = Equilibrium {
+            elevator: t.elevator,
+            aileron: t.aileron,
+            rudder: t.rudder,
+            phi: t.phi,
+            speed: t.speed,
+            thrust_coefficient: t.thrust_coefficient,
+            qbar: t.dynamic_pressure,
+        };
+        Ok((eq, t))
     }
 
     fn eigen(&self, alpha: f64, beta: f64, cn_beta_dyn: f64) -> Result<EigenVerdict> {
@@ -186,15 +265,15 @@ impl AnalyticAircraft {
 }
 
 impl PointSolver for AnalyticAircraft {
-    type Warm = [f64; 3];
+    type Warm = ModelSideslipTrim;
 
     fn solve(
         &self,
         alpha: f64,
         beta: f64,
-        warm: Option<&[f64; 3]>,
-    ) -> (PointResult, Option<[f64; 3]>) {
-        let eq = match self.trim(alpha, beta, warm) {
+        warm: Option<&ModelSideslipTrim>,
+    ) -> (PointResult, Option<ModelSideslipTrim>) {
+        let (eq, trim) = match self.trim(alpha, beta, warm) {
             Ok(eq) => eq,
             Err((reason, detail)) => {
                 return (PointResult::untrimmable(alpha, beta, reason, detail), None)
@@ -234,6 +313,6 @@ impl PointSolver for AnalyticAircraft {
             criteria,
             note,
         };
-        (result, Some([eq.elevator, eq.aileron, eq.rudder]))
+        (result, Some(trim))
     }
 }
