@@ -185,46 +185,51 @@ pub fn sort_eigenvalues(ev: &mut [C64]) {
     });
 }
 
-/// Right eigenvector of `a` for eigenvalue `lambda` by complex inverse iteration, normalised so
-/// that its largest-magnitude component is 1 (real). Use on the physical (unbalanced) matrix to
-/// read state participation, remembering that the components carry the states' units.
+/// Right eigenvector of `a` for eigenvalue `lambda` by one step of inverse iteration with a
+/// shift 1e-10·max|aᵢⱼ| off `lambda` (real for a real eigenvalue, so its eigenvector stays
+/// real), normalised so that its largest-magnitude component is 1 (Golub & Van Loan, *Matrix
+/// Computations*, §7.6.1: with an eigenvalue accurate to the working precision one step
+/// suffices). The one eigenvector routine of the crate: mode naming, participation shares and
+/// the WFM analysis all use it. Fixed size, no allocation. Use on the physical (unbalanced)
+/// matrix to read state participation, remembering that the components carry the states' units.
 ///
-/// Errors when the shifted matrix cannot be factorised even after perturbing the shift.
+/// Errors when the shifted matrix cannot be factorised or the iteration breaks down.
 pub fn eigenvector<const N: usize>(a: &SMatrix<f64, N, N>, lambda: C64) -> Result<SVector<C64, N>>
 where
     SMatrix<f64, N, N>: SmallSquare<N>,
 {
     let scale = a.iter().fold(0.0_f64, |m, x| m.max(x.abs())).max(1e-300);
-    let shift = lambda + C64::new(scale * 1e-10, scale * 1e-10);
+    let shift = if lambda.im == 0.0 {
+        C64::new(lambda.re + scale * 1e-10, 0.0)
+    } else {
+        lambda + C64::new(scale * 1e-10, scale * 1e-10)
+    };
     let mut m: SMatrix<C64, N, N> = a.map(|x| C64::new(x, 0.0));
     for i in 0..N {
         m[(i, i)] -= shift;
     }
-    let mut v = SVector::<C64, N>::from_fn(|i, _| C64::new(1.0 + 0.1 * i as f64, 0.05));
-    for _ in 0..4 {
-        let Some(next) = <SMatrix<f64, N, N> as SmallSquare<N>>::complex_solve(&m, &v) else {
-            return Err(Error::numerical(
-                "eigenvector",
-                "shifted matrix is singular",
-            ));
-        };
-        let (imax, _) = next.iter().enumerate().fold((0, 0.0), |(bi, bm), (i, z)| {
-            if z.norm() > bm {
-                (i, z.norm())
-            } else {
-                (bi, bm)
-            }
-        });
-        let pivot = next[imax];
-        if pivot.norm() == 0.0 || !pivot.norm().is_finite() {
-            return Err(Error::numerical(
-                "eigenvector",
-                "inverse iteration broke down",
-            ));
+    let start = SVector::<C64, N>::from_fn(|i, _| C64::new(1.0 + 0.1 * i as f64, 0.05));
+    let Some(next) = <SMatrix<f64, N, N> as SmallSquare<N>>::complex_solve(&m, &start) else {
+        return Err(Error::numerical(
+            "eigenvector",
+            "shifted matrix is singular",
+        ));
+    };
+    let (imax, _) = next.iter().enumerate().fold((0, 0.0), |(bi, bm), (i, z)| {
+        if z.norm() > bm {
+            (i, z.norm())
+        } else {
+            (bi, bm)
         }
-        v = next.map(|z| z / pivot);
+    });
+    let pivot = next[imax];
+    if pivot.norm() == 0.0 || !pivot.norm().is_finite() {
+        return Err(Error::numerical(
+            "eigenvector",
+            "inverse iteration broke down",
+        ));
     }
-    Ok(v)
+    Ok(next.map(|z| z / pivot))
 }
 
 #[cfg(test)]

@@ -227,82 +227,6 @@ pub struct Stability {
     pub modes: [ModeInfo; 8],
 }
 
-/// Solves (A − σI) x = b in place for complex shift σ by Gaussian elimination with partial
-/// pivoting on plain arrays (no allocation); `None` when a pivot vanishes.
-fn shifted_solve(a: &SMatrix<f64, 8, 8>, sigma: C64, b: [C64; 8]) -> Option<[C64; 8]> {
-    let mut m = [[C64::new(0.0, 0.0); 8]; 8];
-    for (i, row) in m.iter_mut().enumerate() {
-        for (j, x) in row.iter_mut().enumerate() {
-            *x = C64::new(a[(i, j)], 0.0);
-        }
-        row[i] -= sigma;
-    }
-    let mut x = b;
-    for k in 0..8 {
-        let mut p = k;
-        let mut best = m[k][k].norm_sqr();
-        for (i, row) in m.iter().enumerate().skip(k + 1) {
-            let v = row[k].norm_sqr();
-            if v > best {
-                best = v;
-                p = i;
-            }
-        }
-        if best == 0.0 || !best.is_finite() {
-            return None;
-        }
-        m.swap(k, p);
-        x.swap(k, p);
-        let inv = C64::new(1.0, 0.0) / m[k][k];
-        for i in k + 1..8 {
-            let f = m[i][k] * inv;
-            if f.re == 0.0 && f.im == 0.0 {
-                continue;
-            }
-            let (top, bottom) = m.split_at_mut(i);
-            for (dst, src) in bottom[0][k..].iter_mut().zip(top[k][k..].iter()) {
-                *dst -= f * *src;
-            }
-            let t = x[k];
-            x[i] -= f * t;
-        }
-    }
-    for k in (0..8).rev() {
-        let mut s = x[k];
-        for j in k + 1..8 {
-            s -= m[k][j] * x[j];
-        }
-        x[k] = s / m[k][k];
-    }
-    Some(x)
-}
-
-/// Eigenvector of `a` for `lambda` by one step of inverse iteration (shift within 1e-10·‖A‖
-/// of λ: one solve from a generic start leaves other directions at ~1e-10 relative — ample
-/// for participation shares), normalised to unit largest component.
-fn eigenvector8(a: &SMatrix<f64, 8, 8>, lambda: C64) -> Option<SVector<C64, 8>> {
-    let scale = a.amax().max(1e-300);
-    let shift = if lambda.im == 0.0 {
-        C64::new(lambda.re + scale * 1e-10, 0.0)
-    } else {
-        lambda + C64::new(scale * 1e-10, scale * 1e-10)
-    };
-    let start: [C64; 8] = std::array::from_fn(|i| C64::new(1.0 + 0.1 * i as f64, 0.05));
-    let v = shifted_solve(a, shift, start)?;
-    let mut best = 0.0;
-    let mut pivot = C64::new(0.0, 0.0);
-    for z in v.iter() {
-        if z.norm() > best {
-            best = z.norm();
-            pivot = *z;
-        }
-    }
-    if best <= 0.0 || !best.is_finite() {
-        return None;
-    }
-    Some(SVector::<C64, 8>::from_fn(|i, _| v[i] / pivot))
-}
-
 /// Participation shares of eigenvector `v` (eigenvalue `lambda`) at trim speed `v0`:
 /// amplitudes made comparable as ū = ΔV/V, angles in rad, rates divided by |λ| (the angle
 /// they integrate to). Returns (longitudinal share of the squared amplitudes, sideslip share
@@ -376,8 +300,11 @@ pub fn stability(lin: &Linearisation) -> crate::Result<Stability> {
         let conj_next = k + 1 < 8
             && lam.im > 0.0
             && (ev[k + 1] - lam.conj()).norm() <= 1e-9 * (1.0 + lam.norm());
-        let vec = eigenvector8(&lin.a, lam).ok_or_else(|| {
-            crate::Error::numerical("mode identification", format!("no eigenvector for {lam}"))
+        let vec = eigen::eigenvector(&lin.a, lam).map_err(|e| {
+            crate::Error::numerical(
+                "mode identification",
+                format!("no eigenvector for {lam}: {e}"),
+            )
         })?;
         let (lon, dir) = shares(&vec, lam, v0);
         let wn = lam.norm();
