@@ -7,6 +7,17 @@
 //! linear prediction; by default density follows the altitude. A trim whose thrust the engine
 //! cannot give (steady-sideslip trims beyond maximum or below idle) is flown with that thrust
 //! held fixed.
+//!
+//! This module integrates the concrete tabulated [`Aircraft`]; [`general`] integrates any
+//! [`crate::flight_model::FlightModel`] (JSBSim XML evaluated directly, derivative models, the
+//! F-16 through [`crate::model::TabulatedModel`]) from a generic trim.
+
+pub mod general;
+
+pub use general::{
+    simulate_model, ControlSchedule, CsvUnits, ModelSimulationOptions, ModelSimulationStop,
+    ModelTimeHistory, Perturbation, StopReason,
+};
 
 use crate::eom::{self, ix, State, ThrustSetting};
 use crate::error::{Error, Result};
