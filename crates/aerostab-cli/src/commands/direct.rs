@@ -23,14 +23,16 @@ pub fn direct_path(args: &TrimArgs) -> Option<PathBuf> {
     (aerostab::model::Aircraft::is_jsbsim_file(p) && !args.sideslip).then(|| p.clone())
 }
 
-fn load(args: &TrimArgs, path: &PathBuf) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {
+/// Loads the JSBSim file `path` evaluated directly; refuses the tabulated-model overrides.
+pub fn load(args: &TrimArgs, path: &PathBuf) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {
     if args.xcg.is_some() || args.atmosphere.is_some() || args.extrapolate {
         return Err("--xcg, --atmosphere and --extrapolate apply to tabulated models; a JSBSim file gives its own c.g. and atmosphere".into());
     }
     Ok(JsbsimAircraft::load(path)?)
 }
 
-fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
+/// The generic trim specification of the command-line trim arguments (SI, radians).
+pub fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
     let len = args.units.system().length_to_si();
     if args.alpha.is_some() || args.theta.is_some() || args.weight.is_some() {
         return Err("--alpha, --theta and --weight belong to --sideslip trims".into());

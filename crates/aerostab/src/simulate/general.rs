@@ -645,28 +645,27 @@ fn temp_path(path: &Path) -> PathBuf {
 /// `throttle_1`), no comment lines — `pandas.read_csv(path)` reads it as is. Numbers in
 /// Rust's shortest round-trip form (`{}`), so the file carries the full precision. Atomic:
 /// written to a temporary file in the same folder, flushed, fsynced and renamed onto `path`;
-/// on any error the temporary file is removed and `path` is left as it was.
+/// on any error the temporary file is removed and `path` is left as it was. An existing
+/// device or pipe (`/dev/stdout`) is written in place.
 pub fn write_csv(h: &ModelTimeHistory, path: &Path, units: CsvUnits) -> Result<()> {
     let io = |e: std::io::Error| Error::output(path, e.to_string());
+    // A device or pipe (`/dev/stdout`, `/dev/null`, a FIFO) is written in place: it cannot be
+    // replaced by a rename.
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        let mut w = std::io::BufWriter::new(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(io)?,
+        );
+        write_rows(&mut w, h, units).map_err(io)?;
+        return w.flush().map_err(io);
+    }
     let tmp = temp_path(path);
     let write = || -> std::io::Result<()> {
         let f = std::fs::File::create(&tmp)?;
         let mut w = std::io::BufWriter::new(f);
-        let (names, scale) = columns(h, units);
-        writeln!(w, "{}", names.join(","))?;
-        let mut line = String::new();
-        for ((t, x), u) in h.t.iter().zip(&h.states).zip(&h.controls) {
-            use std::fmt::Write as _;
-            line.clear();
-            let _ = write!(line, "{t}");
-            for (v, s) in x.iter().zip(&scale[1..]) {
-                let _ = write!(line, ",{}", v * s);
-            }
-            for v in u {
-                let _ = write!(line, ",{v}");
-            }
-            writeln!(w, "{line}")?;
-        }
+        write_rows(&mut w, h, units)?;
         let f = w.into_inner().map_err(|e| e.into_error())?;
         f.sync_all()?;
         drop(f);
@@ -687,6 +686,26 @@ pub fn write_csv(h: &ModelTimeHistory, path: &Path, units: CsvUnits) -> Result<(
             Err(io(e))
         }
     }
+}
+
+/// The header row and the data rows of [`write_csv`].
+fn write_rows(w: &mut impl Write, h: &ModelTimeHistory, units: CsvUnits) -> std::io::Result<()> {
+    let (names, scale) = columns(h, units);
+    writeln!(w, "{}", names.join(","))?;
+    let mut line = String::new();
+    for ((t, x), u) in h.t.iter().zip(&h.states).zip(&h.controls) {
+        use std::fmt::Write as _;
+        line.clear();
+        let _ = write!(line, "{t}");
+        for (v, s) in x.iter().zip(&scale[1..]) {
+            let _ = write!(line, ",{}", v * s);
+        }
+        for v in u {
+            let _ = write!(line, ",{v}");
+        }
+        writeln!(w, "{line}")?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
