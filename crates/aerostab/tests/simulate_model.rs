@@ -437,3 +437,65 @@ fn csv_header_and_stop_reasons() {
     assert!(simulate_model(&m, &t, &Perturbation::none(), &bad, &opts(1.0)).is_err());
     assert!(Perturbation::by_name(&m, &[("gamma", 0.1)]).is_err());
 }
+
+/// The stability-derivative model (Boeing 747 FC9 of NASA CR-2144, aircraft/boeing747-fc9.toml)
+/// through the same integrator: unperturbed it stays at its trim (1e-6 V over 10 s); the
+/// trim's controls given as a fixed schedule give the identical history; a piecewise-linear
+/// elevator step of −1° at 1 s (ramped over 0.1 s) is followed by the recorded controls and
+/// pitches the nose up (q > 0 after the step, with the 747's sign convention δe < 0 nose up).
+#[test]
+fn derivative_model_and_control_schedules() {
+    use aerostab::linear::{DerivativeModel, LinearModel};
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../aircraft/boeing747-fc9.toml"
+    );
+    let lm = LinearModel::from_file(path).unwrap();
+    let f = lm.flight;
+    let m = DerivativeModel::new(lm).unwrap();
+    let spec = TrimSpec {
+        speed: f.speed,
+        altitude: f.altitude,
+        gamma: f.gamma0,
+        ..Default::default()
+    };
+    let out = trim_model(&m, &spec, None);
+    let t = out.trim().unwrap_or_else(|| panic!("{out:?}")).clone();
+    let none = Perturbation::none();
+    let h = simulate_model(&m, &t, &none, &ControlSchedule::Trim, &opts(10.0)).unwrap();
+    assert_stays_at_trim(&h, f.speed, 1e-6);
+    let fixed = ControlSchedule::Fixed {
+        values: t.controls.clone(),
+    };
+    let hf = simulate_model(&m, &t, &none, &fixed, &opts(10.0)).unwrap();
+    assert_eq!(h.states, hf.states);
+    let el = m
+        .control_index(aerostab::flight_model::ControlRole::Elevator)
+        .expect("an elevator");
+    let mut stepped = t.controls.clone();
+    stepped[el] -= 1f64.to_radians();
+    let sched = ControlSchedule::Piecewise {
+        times: vec![1.0, 1.1],
+        values: vec![t.controls.clone(), stepped.clone()],
+    };
+    let hs = simulate_model(&m, &t, &none, &sched, &opts(5.0)).unwrap();
+    assert!(hs.stopped.is_none(), "{:?}", hs.stopped);
+    for (ti, u) in hs.t.iter().zip(&hs.controls) {
+        let want = if *ti <= 1.0 {
+            t.controls[el]
+        } else if *ti >= 1.1 {
+            stepped[el]
+        } else {
+            t.controls[el] + (stepped[el] - t.controls[el]) * (ti - 1.0) / 0.1
+        };
+        assert!((u[el] - want).abs() < 1e-12, "t {ti}: {} vs {want}", u[el]);
+    }
+    let q = hs.series("q").unwrap();
+    let k2 = hs.t.iter().position(|&x| x >= 2.0).unwrap();
+    eprintln!(
+        "747 FC9 elevator -1 deg at 1 s: q(1 s) {:.3e}, q(2 s) {:.5} rad/s",
+        q[hs.t.iter().position(|&x| x >= 1.0).unwrap()],
+        q[k2]
+    );
+    assert!(q[k2] > 1e-3, "nose up after the step: q(2 s) = {}", q[k2]);
+}
