@@ -9,7 +9,8 @@
 //!     the rates against a peak yaw rate of 0.040 rad/s, 1.4e-3 m in altitude). The two differ in two known ways: the F-16 file carries S&L's rounded
 //!     inertia constants c1…c9 (the book's Table 2.5-1 values, 4–5 digits) where the generic
 //!     dynamics compute them exactly from the inertias, and each path starts from its own
-//!     trim (the trims agree within their convergence tolerances). With the F-16's constants
+//!     trim (measured: started from the generic trim's state, the F-16 path gives the same
+//!     differences to the printed digits, so the trims' share is negligible). With the F-16's constants
 //!     replaced by the exact ones and both paths started from the same state, they agree to
 //!     round-off (measured: 0 m/s in V, 1e-17 rad in the angles; asserted 1e-12 V and
 //!     1e-13 rad, rad/s), which shows that power as a held state with the model's
@@ -23,6 +24,8 @@
 //!     polynomial absorbing the phugoid) matches Im λ of the short-period eigenvalue of
 //!     `linearise_stability` within 3 %. Needs the `jsbsim` Python package's aircraft XML;
 //!     SKIPPED on stderr when missing, a failure when AEROSTAB_REQUIRE_PYREF=1.
+//! (d) the CSV writer's header and atomic write, the stop reasons, input errors, and the
+//!     control schedules on the Boeing 747 derivative model.
 
 use aerostab::eom::{self, State};
 use aerostab::flight_model::FlightModel;
