@@ -47,6 +47,15 @@ fn check_flags(args: &TrimArgs) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+/// The JSBSim file `path` as a flight model (the tabulated-model flags refused).
+pub fn load(
+    args: &TrimArgs,
+    path: &std::path::Path,
+) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {
+    check_flags(args)?;
+    Ok(JsbsimAircraft::load(path)?)
+}
+
 /// The derivative model of `--geometry path` at the trim's Mach and altitude, level flight.
 fn geometry_model(
     args: &TrimArgs,
@@ -80,7 +89,8 @@ fn with_model(
     }
 }
 
-fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
+/// The generic trim specification of the command-line trim arguments (SI, radians).
+pub fn spec(args: &TrimArgs) -> Result<TrimSpec, Box<dyn std::error::Error>> {
     let len = args.units.system().length_to_si();
     if args.alpha.is_some() || args.theta.is_some() || args.weight.is_some() {
         return Err("--alpha, --theta and --weight belong to --sideslip trims".into());
