@@ -186,6 +186,19 @@ pub struct Aerodynamics {
     pub(crate) rp_ft: [f64; 3],
 }
 
+/// The ranges of the table breakpoints of the aerodynamics, by the flight variable a table
+/// is indexed with (rad, Mach): beyond the widest, every table is clamped at its edge
+/// (FGTable), i.e. the data has ended. `None` for a variable no table is indexed by.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct DataRanges {
+    /// Angle of attack, rad (tables keyed by `aero/alpha-rad`, `-deg`, `aero/alpha-wing-*`).
+    pub alpha: Option<(f64, f64)>,
+    /// Sideslip, rad (`aero/beta-*`; `aero/mag-beta-*` as ±).
+    pub beta: Option<(f64, f64)>,
+    /// Mach number (`velocities/mach`).
+    pub mach: Option<(f64, f64)>,
+}
+
 impl Aerodynamics {
     /// Index and form of input `name` (canonical name or one of its aliases).
     pub fn input_index(&self, name: &str) -> Option<(usize, Form)> {
@@ -194,6 +207,41 @@ impl Aerodynamics {
             .iter()
             .position(|i| i.name == canon)
             .map(|k| (k, form))
+    }
+
+    /// The breakpoint ranges of the tables, by flight variable ([`DataRanges`]).
+    pub fn data_ranges(&self) -> DataRanges {
+        use super::expr::Node;
+        let mut r = DataRanges::default();
+        let widen = |slot: &mut Option<(f64, f64)>, lo: f64, hi: f64| {
+            *slot = Some(match *slot {
+                Some((a, b)) => (a.min(lo), b.max(hi)),
+                None => (lo, hi),
+            });
+        };
+        for n in &self.nodes {
+            n.visit(&mut |node| {
+                if let Node::Table(t, keys) = node {
+                    for (k, (lo, hi)) in keys.iter().zip(t.ranges()) {
+                        let Node::Var(v) = k else { continue };
+                        let d = std::f64::consts::PI / 180.0;
+                        match v {
+                            Var::AlphaRad | Var::AlphaWingRad => widen(&mut r.alpha, lo, hi),
+                            Var::AlphaDeg | Var::AlphaWingDeg => {
+                                widen(&mut r.alpha, lo * d, hi * d)
+                            }
+                            Var::BetaRad => widen(&mut r.beta, lo, hi),
+                            Var::BetaDeg => widen(&mut r.beta, lo * d, hi * d),
+                            Var::MagBetaRad => widen(&mut r.beta, -hi, hi),
+                            Var::MagBetaDeg => widen(&mut r.beta, -hi * d, hi * d),
+                            Var::Mach => widen(&mut r.mach, lo, hi),
+                            _ => {}
+                        }
+                    }
+                }
+            });
+        }
+        r
     }
 
     /// Input values at their defaults (0 — surfaces neutral, flaps and gear up — except the

@@ -54,6 +54,8 @@ pub struct JsbsimAircraft {
     name: String,
     source: String,
     notes: Vec<String>,
+    /// Where the tables end (rad, Mach).
+    ranges: super::DataRanges,
 }
 
 /// Role of an aerodynamic input by its JSBSim name (the rule of the sampled adapter:
@@ -262,7 +264,9 @@ impl JsbsimAircraft {
             model.path.display(),
             model.thrust_lines.len()
         )];
+        let ranges = model.aero.data_ranges();
         Ok(JsbsimAircraft {
+            ranges,
             name: model.name.clone(),
             source: format!("JSBSim file {}", model.path.display()),
             model,
@@ -394,11 +398,16 @@ impl FlightModel for JsbsimAircraft {
         h
     }
     fn validity(&self) -> Validity {
+        let right = 90f64.to_radians();
+        let mut notes = self.notes.clone();
+        notes.push(
+            "beyond the table breakpoints JSBSim holds every table at its edge value: results there are flagged out_of_data".into(),
+        );
         Validity {
-            alpha: (-90f64.to_radians(), 90f64.to_radians()),
-            beta: (-90f64.to_radians(), 90f64.to_radians()),
-            mach: None,
-            notes: self.notes.clone(),
+            alpha: self.ranges.alpha.unwrap_or((-right, right)),
+            beta: self.ranges.beta.unwrap_or((-right, right)),
+            mach: self.ranges.mach,
+            notes,
         }
     }
     fn evaluate(
@@ -443,7 +452,12 @@ impl FlightModel for JsbsimAircraft {
             &mut moment,
             &mut held_rates,
         );
-        let out = false;
+        let inside = |x: f64, r: Option<(f64, f64)>| {
+            r.is_none_or(|(lo, hi)| x >= lo - 1e-12 && x <= hi + 1e-12)
+        };
+        let out = !(inside(c.alpha, self.ranges.alpha)
+            && inside(c.beta, self.ranges.beta)
+            && inside(c.mach, self.ranges.mach));
         Ok(ForcesMoments {
             force,
             moment,

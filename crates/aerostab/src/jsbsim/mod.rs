@@ -35,7 +35,7 @@ pub mod units;
 mod xml;
 
 pub use aero::{
-    AeroResult, Aerodynamics, AirState, Coefficients, ForceFrame, OUT_OF_GROUND_EFFECT,
+    AeroResult, Aerodynamics, AirState, Coefficients, DataRanges, ForceFrame, OUT_OF_GROUND_EFFECT,
 };
 pub use compile::InputInfo;
 pub use flight::JsbsimAircraft;
