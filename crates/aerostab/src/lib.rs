@@ -36,6 +36,7 @@ pub mod plot;
 pub mod simulate;
 pub mod trim;
 pub mod units;
+pub mod verdict;
 pub mod wfm;
 
 pub use error::{Error, Result};

@@ -68,12 +68,94 @@ pub fn metrics(lambda: C64) -> ModeMetrics {
     }
 }
 
+/// The kind of an aircraft mode — the one definition used by mode naming, the envelope's
+/// critical mode, the WFM reports and every output (serialised as its snake_case name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeKind {
+    /// Longitudinal, α-dominated (complex pair or its real split roots).
+    ShortPeriod,
+    /// Longitudinal, speed/θ-dominated.
+    Phugoid,
+    /// Lateral, fast real, roll-dominated.
+    Roll,
+    /// Lateral, slow real, bank-dominated.
+    Spiral,
+    /// Lateral, sideslip/yaw-dominated (complex pair, or its real split roots).
+    DutchRoll,
+    /// Lateral complex pair dominated by roll and bank with little sideslip: the coupled
+    /// roll–spiral oscillation (lateral phugoid).
+    RollSpiralOscillation,
+    /// A longitudinal root the rules cannot name (strong coupling: an unusual count of
+    /// longitudinal roots).
+    LongitudinalOther,
+    /// A lateral root the rules cannot name.
+    LateralOther,
+}
+
+impl ModeKind {
+    /// snake_case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModeKind::ShortPeriod => "short_period",
+            ModeKind::Phugoid => "phugoid",
+            ModeKind::Roll => "roll",
+            ModeKind::Spiral => "spiral",
+            ModeKind::DutchRoll => "dutch_roll",
+            ModeKind::RollSpiralOscillation => "roll_spiral_oscillation",
+            ModeKind::LongitudinalOther => "longitudinal_other",
+            ModeKind::LateralOther => "lateral_other",
+        }
+    }
+
+    /// The mode of a [`crate::modes::ModeKind::name`]; `None` for an unknown name.
+    pub fn from_name(name: &str) -> Option<ModeKind> {
+        [
+            ModeKind::ShortPeriod,
+            ModeKind::Phugoid,
+            ModeKind::Roll,
+            ModeKind::Spiral,
+            ModeKind::DutchRoll,
+            ModeKind::RollSpiralOscillation,
+            ModeKind::LongitudinalOther,
+            ModeKind::LateralOther,
+        ]
+        .into_iter()
+        .find(|m| m.name() == name)
+    }
+}
+
+impl ModeKind {
+    /// The snake_case name (same as [`ModeKind::name`]).
+    pub fn as_str(self) -> &'static str {
+        self.name()
+    }
+}
+
+impl std::fmt::Display for ModeKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl PartialEq<&str> for ModeKind {
+    fn eq(&self, other: &&str) -> bool {
+        self.name() == *other
+    }
+}
+
+impl PartialEq<str> for ModeKind {
+    fn eq(&self, other: &str) -> bool {
+        self.name() == other
+    }
+}
+
 /// One identified mode in the JSON shape of issue 2.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
-    /// `short_period`, `phugoid`, `roll`, `spiral`, `dutch_roll`, `roll_spiral_oscillation`
-    /// (or `longitudinal_other` / `lateral_other`).
-    pub name: String,
+    /// The mode kind (serialised as `short_period`, `phugoid`, `roll`, `spiral`, `dutch_roll`,
+    /// `roll_spiral_oscillation`, `longitudinal_other` or `lateral_other`).
+    pub name: ModeKind,
     /// Eigenvalues of the mode as [re, im] (1/s): a conjugate pair (+im first), one real root,
     /// or two real roots of a split oscillatory mode.
     pub eigenvalues: Vec<[f64; 2]>,
@@ -116,11 +198,11 @@ fn pairs_and_reals(eigs: &[C64]) -> (Vec<C64>, Vec<f64>) {
 }
 
 /// Mode of a complex pair `l` (Im > 0 or < 0).
-pub fn pair_mode(name: &str, l: C64) -> Mode {
+pub fn pair_mode(name: ModeKind, l: C64) -> Mode {
     let l = C64::new(l.re, l.im.abs());
     let m = metrics(l);
     Mode {
-        name: name.into(),
+        name,
         eigenvalues: vec![[l.re, l.im], [l.re, -l.im]],
         wn: Some(m.wn),
         zeta: m.zeta,
@@ -134,10 +216,10 @@ pub fn pair_mode(name: &str, l: C64) -> Mode {
 }
 
 /// Mode of a single real root `r`.
-pub fn real_mode(name: &str, r: f64) -> Mode {
+pub fn real_mode(name: ModeKind, r: f64) -> Mode {
     let m = metrics(C64::new(r, 0.0));
     Mode {
-        name: name.into(),
+        name,
         eigenvalues: vec![[r, 0.0]],
         wn: None,
         zeta: None,
@@ -151,13 +233,13 @@ pub fn real_mode(name: &str, r: f64) -> Mode {
 }
 
 /// Mode of an oscillatory mode split into two real roots `r1`, `r2`.
-pub fn split_mode(name: &str, r1: f64, r2: f64) -> Mode {
+pub fn split_mode(name: ModeKind, r1: f64, r2: f64) -> Mode {
     let least = r1.max(r2);
     let m = metrics(C64::new(least, 0.0));
     let prod = r1 * r2;
     let wn = (prod > 0.0).then(|| prod.sqrt());
     Mode {
-        name: name.into(),
+        name,
         eigenvalues: vec![[r1, 0.0], [r2, 0.0]],
         wn,
         zeta: wn.map(|w| -(r1 + r2) / (2.0 * w)),
@@ -177,32 +259,32 @@ pub fn identify_longitudinal(eigs: &[C64]) -> Vec<Mode> {
     let mut out = Vec::new();
     match (pairs.as_slice(), reals.as_slice()) {
         ([sp, ph], []) => {
-            out.push(pair_mode("short_period", *sp));
-            out.push(pair_mode("phugoid", *ph));
+            out.push(pair_mode(ModeKind::ShortPeriod, *sp));
+            out.push(pair_mode(ModeKind::Phugoid, *ph));
         }
         ([p], [r1, r2]) => {
             if p.norm() >= (r1 * r2).abs().sqrt() {
-                out.push(pair_mode("short_period", *p));
-                out.push(split_mode("phugoid", *r1, *r2));
+                out.push(pair_mode(ModeKind::ShortPeriod, *p));
+                out.push(split_mode(ModeKind::Phugoid, *r1, *r2));
             } else {
-                out.push(split_mode("short_period", *r1, *r2));
-                out.push(pair_mode("phugoid", *p));
+                out.push(split_mode(ModeKind::ShortPeriod, *r1, *r2));
+                out.push(pair_mode(ModeKind::Phugoid, *p));
             }
         }
         ([], [a, b, c, d]) => {
-            out.push(split_mode("short_period", *a, *b));
-            out.push(split_mode("phugoid", *c, *d));
+            out.push(split_mode(ModeKind::ShortPeriod, *a, *b));
+            out.push(split_mode(ModeKind::Phugoid, *c, *d));
         }
         _ => {
-            let names = ["short_period", "phugoid"];
+            let names = [ModeKind::ShortPeriod, ModeKind::Phugoid];
             for (i, p) in pairs.iter().enumerate() {
                 out.push(pair_mode(
-                    names.get(i).copied().unwrap_or("longitudinal_other"),
+                    names.get(i).copied().unwrap_or(ModeKind::LongitudinalOther),
                     *p,
                 ));
             }
             for r in &reals {
-                out.push(real_mode("longitudinal_other", *r));
+                out.push(real_mode(ModeKind::LongitudinalOther, *r));
             }
         }
     }
@@ -225,12 +307,12 @@ pub fn identify_lateral(eigs: &[C64], sideslip_share: impl Fn(C64) -> f64) -> Ve
             let split_dr =
                 sp < sideslip_share(C64::new(*r1, 0.0)) && sp < sideslip_share(C64::new(*r2, 0.0));
             if split_dr {
-                out.push(pair_mode("roll_spiral_oscillation", *p));
-                out.push(split_mode("dutch_roll", *r1, *r2));
+                out.push(pair_mode(ModeKind::RollSpiralOscillation, *p));
+                out.push(split_mode(ModeKind::DutchRoll, *r1, *r2));
             } else {
-                out.push(pair_mode("dutch_roll", *p));
-                out.push(real_mode("roll", *r1));
-                out.push(real_mode("spiral", *r2));
+                out.push(pair_mode(ModeKind::DutchRoll, *p));
+                out.push(real_mode(ModeKind::Roll, *r1));
+                out.push(real_mode(ModeKind::Spiral, *r2));
             }
         }
         ([p1, p2], []) => {
@@ -239,13 +321,13 @@ pub fn identify_lateral(eigs: &[C64], sideslip_share: impl Fn(C64) -> f64) -> Ve
             } else {
                 (p2, p1)
             };
-            out.push(pair_mode("dutch_roll", *dr));
-            out.push(pair_mode("roll_spiral_oscillation", *rs));
+            out.push(pair_mode(ModeKind::DutchRoll, *dr));
+            out.push(pair_mode(ModeKind::RollSpiralOscillation, *rs));
         }
         ([], [roll, d1, d2, spiral]) => {
-            out.push(split_mode("dutch_roll", *d1, *d2));
-            out.push(real_mode("roll", *roll));
-            out.push(real_mode("spiral", *spiral));
+            out.push(split_mode(ModeKind::DutchRoll, *d1, *d2));
+            out.push(real_mode(ModeKind::Roll, *roll));
+            out.push(real_mode(ModeKind::Spiral, *spiral));
         }
         _ => {
             let mut pairs = pairs.clone();
@@ -253,9 +335,9 @@ pub fn identify_lateral(eigs: &[C64], sideslip_share: impl Fn(C64) -> f64) -> Ve
             for (i, p) in pairs.iter().enumerate() {
                 out.push(pair_mode(
                     if i == 0 {
-                        "dutch_roll"
+                        ModeKind::DutchRoll
                     } else {
-                        "lateral_other"
+                        ModeKind::LateralOther
                     },
                     *p,
                 ));
@@ -263,11 +345,11 @@ pub fn identify_lateral(eigs: &[C64], sideslip_share: impl Fn(C64) -> f64) -> Ve
             let n = reals.len();
             for (i, r) in reals.iter().enumerate() {
                 let name = if i == 0 {
-                    "roll"
+                    ModeKind::Roll
                 } else if i == n - 1 {
-                    "spiral"
+                    ModeKind::Spiral
                 } else {
-                    "lateral_other"
+                    ModeKind::LateralOther
                 };
                 out.push(real_mode(name, *r));
             }
@@ -465,7 +547,7 @@ pub fn analyse(model: &LinearModel) -> Result<ModesReport> {
     let least = all
         .clone()
         .max_by(|a, b| max_re(a).total_cmp(&max_re(b)))
-        .map(|m| m.name.clone())
+        .map(|m| m.name.as_str().to_string())
         .unwrap_or_default();
     let stable = ev_lon.iter().chain(ev_lat.iter()).all(|l| l.re < 0.0);
     Ok(ModesReport {

@@ -41,7 +41,7 @@ fn both_names(lin: &Linearisation) -> Vec<(String, String, C64)> {
                         .iter()
                         .any(|e| (C64::new(e[0], e[1]) - lam).norm() <= 1e-9 * (1.0 + lam.norm()))
                 })
-                .map(|g| g.name.clone())
+                .map(|g| g.name.as_str().to_string())
                 .unwrap_or_else(|| "(none)".into());
             (m.mode.name().to_string(), name, lam)
         })

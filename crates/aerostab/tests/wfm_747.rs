@@ -8,7 +8,7 @@ use aerostab::eigen::eigenvalues;
 use aerostab::units::{M_PER_FT, RAD_PER_DEG};
 use aerostab::wfm::analysis::identify_modes;
 use aerostab::wfm::case::{case_model, FlightCase, LateralControl};
-use aerostab::wfm::lyapunov::{certify, constant_weight_obstruction, Verdict};
+use aerostab::wfm::lyapunov::{certify, constant_weight_obstruction, Certification};
 use aerostab::wfm::{DerivativeTable, Motion};
 use std::path::PathBuf;
 
@@ -87,7 +87,7 @@ fn fc9_certified_for_both_motions() {
         (Motion::Longitudinal, m.longitudinal.state_matrix()),
         (Motion::Lateral, m.lateral.state_matrix()),
     ] {
-        let Verdict::Certified(c) = certify(&a) else {
+        let Certification::Certified(c) = certify(&a) else {
             panic!("{motion:?}: no certificate");
         };
         let p = nalgebra::Matrix4::from_fn(|i, j| c.p[i][j]);
@@ -158,7 +158,7 @@ fn fc9_lyapunov_matches_scipy() {
     let refs: Vec<[[f64; 4]; 4]> = serde_json::from_str(text.trim()).unwrap();
     for (a, pref) in mats.iter().zip(refs) {
         let a = nalgebra::Matrix4::from_fn(|i, j| a[i][j]);
-        let Verdict::Certified(c) = certify(&a) else {
+        let Certification::Certified(c) = certify(&a) else {
             panic!("no certificate");
         };
         let p = nalgebra::Matrix4::from_fn(|i, j| c.p[i][j]);

@@ -8,7 +8,7 @@
 //! half the systems are stable, half unstable, with margins spread around zero.
 
 use aerostab::eigen::eigenvalues;
-use aerostab::wfm::lyapunov::{certify, solve_lyapunov, Verdict};
+use aerostab::wfm::lyapunov::{certify, solve_lyapunov, Certification};
 use nalgebra::Matrix4;
 use proptest::prelude::*;
 
@@ -30,7 +30,7 @@ proptest! {
     ) {
         let (a, max_re) = shifted(&entries, t);
         match certify(&a) {
-            Verdict::Certified(c) => {
+            Certification::Certified(c) => {
                 // Certified ⇒ stable, and the bound is a true lower bound on the margin
                 // (tolerance: eigenvalue rounding, 1e-9 relative to ‖A‖).
                 prop_assert!(max_re < 0.0, "certified but max Re λ = {max_re}");
@@ -38,7 +38,7 @@ proptest! {
                     "bound {} exceeds margin {}", c.decay_rate_bound, -max_re);
                 prop_assert!(c.relative_residual < 1e-6);
             }
-            Verdict::NotCertified(_) => {
+            Certification::NotCertified(_) => {
                 // Comfortably stable systems must be certified (margin ≥ 0.05 1/s).
                 prop_assert!(max_re > -0.05, "stable (max Re λ = {max_re}) but not certified");
             }

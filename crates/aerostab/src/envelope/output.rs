@@ -224,26 +224,7 @@ pub fn push_csv_line(out: &mut String, p: &PointResult) {
     push_text(out, &detail);
 }
 
-/// A method's verdict at a point: stable, unstable, or not available.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Verdict {
-    /// The method says stable.
-    Stable,
-    /// The method says unstable.
-    Unstable,
-    /// Not evaluated (untrimmable, fixed controls for the eigenvalue method, or a failure).
-    NotAvailable,
-}
-
-impl Verdict {
-    fn of(b: Option<bool>) -> Verdict {
-        match b {
-            Some(true) => Verdict::Stable,
-            Some(false) => Verdict::Unstable,
-            None => Verdict::NotAvailable,
-        }
-    }
-}
+pub use crate::verdict::Verdict;
 
 /// Compact per-point record kept for the maps (16 bytes).
 #[derive(Debug, Clone, Copy, PartialEq)]

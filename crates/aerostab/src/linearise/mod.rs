@@ -136,61 +136,8 @@ pub fn linearise_with_steps(ac: &Aircraft, trim: &impl Trimmed, steps: &Steps) -
     }
 }
 
-/// The classical aircraft modes, named by eigenvector participation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Mode {
-    /// Longitudinal, α-dominated (complex pair or its real split roots).
-    ShortPeriod,
-    /// Longitudinal, speed/θ-dominated.
-    Phugoid,
-    /// Lateral, fast real, roll-dominated.
-    Roll,
-    /// Lateral, slow real, bank-dominated.
-    Spiral,
-    /// Lateral, sideslip/yaw-dominated (complex pair, or its real split roots).
-    DutchRoll,
-    /// Lateral complex pair dominated by roll and bank with little sideslip: the coupled
-    /// roll–spiral oscillation (lateral phugoid).
-    RollSpiralOscillation,
-    /// A longitudinal root the rules cannot name (strong coupling: an unusual count of
-    /// longitudinal roots).
-    LongitudinalOther,
-    /// A lateral root the rules cannot name.
-    LateralOther,
-}
-
-impl Mode {
-    /// snake_case name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Mode::ShortPeriod => "short_period",
-            Mode::Phugoid => "phugoid",
-            Mode::Roll => "roll",
-            Mode::Spiral => "spiral",
-            Mode::DutchRoll => "dutch_roll",
-            Mode::RollSpiralOscillation => "roll_spiral_oscillation",
-            Mode::LongitudinalOther => "longitudinal_other",
-            Mode::LateralOther => "lateral_other",
-        }
-    }
-
-    /// The mode of a [`crate::modes::Mode::name`]; `None` for an unknown name.
-    pub fn from_name(name: &str) -> Option<Mode> {
-        [
-            Mode::ShortPeriod,
-            Mode::Phugoid,
-            Mode::Roll,
-            Mode::Spiral,
-            Mode::DutchRoll,
-            Mode::RollSpiralOscillation,
-            Mode::LongitudinalOther,
-            Mode::LateralOther,
-        ]
-        .into_iter()
-        .find(|m| m.name() == name)
-    }
-}
+/// The mode kind (defined once, in [`crate::modes`]).
+pub use crate::modes::ModeKind as Mode;
 
 /// One eigenvalue with its mode and characteristics (METHODS.md §9: ωn = |λ|, ζ = −Re λ/|λ|).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -255,7 +202,7 @@ fn shares(v: &SVector<C64, 8>, lambda: C64, v0: f64) -> (f64, f64) {
 /// The eigenvalue verdict without mode naming (the cheap path for dense α–β sweeps):
 /// eigenvalues (sorted, least stable first), stable, largest real part.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Verdict {
+pub struct EigenSummary {
     /// Eigenvalues sorted by decreasing real part.
     pub eigenvalues: [C64; 8],
     /// Every eigenvalue has a negative real part.
@@ -266,9 +213,9 @@ pub struct Verdict {
 
 /// Eigenvalues and verdict of `lin` via [`eigen::eigenvalues`], without eigenvectors; use
 /// [`stability`] when the mode of the least stable eigenvalue is needed.
-pub fn verdict(lin: &Linearisation) -> crate::Result<Verdict> {
+pub fn verdict(lin: &Linearisation) -> crate::Result<EigenSummary> {
     let ev = eigen::eigenvalues(&lin.a)?;
-    Ok(Verdict {
+    Ok(EigenSummary {
         eigenvalues: ev,
         stable: ev[0].re < 0.0,
         max_real: ev[0].re,
@@ -372,13 +319,11 @@ fn name_modes(info: &mut [ModeInfo; 8]) {
                 .iter()
                 .any(|e| (C64::new(e[0], e[1]) - lam).norm() <= tol)
         });
-        m.mode = named
-            .and_then(|g| Mode::from_name(&g.name))
-            .unwrap_or(if lateral {
-                Mode::LateralOther
-            } else {
-                Mode::LongitudinalOther
-            });
+        m.mode = named.map(|g| g.name).unwrap_or(if lateral {
+            Mode::LateralOther
+        } else {
+            Mode::LongitudinalOther
+        });
     }
 }
 

@@ -26,7 +26,7 @@ fn mode_colour(name: &str) -> RGBColor {
 }
 
 fn label(m: &Mode) -> String {
-    let name = m.name.replace('_', " ");
+    let name = m.name.as_str().replace('_', " ");
     match (m.wn, m.zeta, m.time_constant_s) {
         (_, _, Some(t)) => format!("{name}: T = {t:.3} s"),
         (Some(w), Some(z), _) => format!("{name}: ωn = {w:.3} rad/s, ζ = {z:.3}"),
@@ -92,7 +92,7 @@ fn draw_set<DB: DrawingBackend>(
         ))
         .map_err(|e| e.to_string())?;
     for m in &set.modes {
-        let c = mode_colour(&m.name);
+        let c = mode_colour(m.name.as_str());
         let pts: Vec<(f64, f64)> = m.eigenvalues.iter().map(|e| (e[0], e[1])).collect();
         chart
             .draw_series(pts.iter().map(|&p| Cross::new(p, 8, c.stroke_width(3))))
@@ -101,7 +101,7 @@ fn draw_set<DB: DrawingBackend>(
             .legend(move |(x, y)| Cross::new((x + 8, y), 6, c.stroke_width(3)));
         // name beside the upper (or only) root
         if let Some(&(x, y)) = pts.iter().max_by(|a, b| a.1.total_cmp(&b.1)) {
-            let text = m.name.replace('_', " ");
+            let text = m.name.as_str().replace('_', " ");
             // right of the root, or left of it near the right edge (≈ 9 px per character)
             let dx = if x > x0 + 0.6 * (x1 - x0) {
                 -(9 * text.chars().count() as i32) - 10

@@ -8,18 +8,18 @@
 use crate::eigen::{self, C64};
 use crate::error::Result;
 use crate::modes;
-use crate::wfm::lyapunov::{self, Verdict};
+use crate::wfm::lyapunov::{self, Certification};
 use crate::wfm::state_box::{Motion, StateBox};
 use crate::wfm::weights::{evaluate, Evaluation, MotionSystem, WeightStrategy};
 use nalgebra::Matrix4;
 use serde::Serialize;
 
-/// One identified mode: ωn = |λ| (rad/s) and ζ = −Re λ / |λ| (METHODS.md §9).
+/// One identified mode root of a WFM case: ωn = |λ| (rad/s) and ζ = −Re λ / |λ|
+/// (METHODS.md §9).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Mode {
-    /// Mode name from [`crate::modes`]: `short_period`, `phugoid`, `dutch_roll`, `roll`,
-    /// `spiral`, `roll_spiral_oscillation`, `longitudinal_other`, `lateral_other`.
-    pub name: String,
+pub struct ModeRoot {
+    /// The mode kind (serialised as its snake_case name).
+    pub name: crate::modes::ModeKind,
     /// The eigenvalue (upper member of a complex pair), 1/s.
     pub eigenvalue: [f64; 2],
     /// Natural frequency ωn = |λ|, rad/s.
@@ -28,10 +28,10 @@ pub struct Mode {
     pub zeta: f64,
 }
 
-fn mode(name: &str, l: C64) -> Mode {
+fn mode(name: crate::modes::ModeKind, l: C64) -> ModeRoot {
     let wn = l.norm();
-    Mode {
-        name: name.into(),
+    ModeRoot {
+        name,
         eigenvalue: [l.re, l.im],
         wn,
         zeta: if wn > 0.0 { -l.re / wn } else { 0.0 },
@@ -41,7 +41,7 @@ fn mode(name: &str, l: C64) -> Mode {
 /// Names the modes of a 4×4 longitudinal or lateral system `a` with eigenvalues `ev`, by the
 /// linear core's rules; each mode reports its first (least negative imaginary) eigenvalue,
 /// ωn (|λ| of a real root) and ζ (±1 for a real root).
-pub fn identify_modes(motion: Motion, a: &Matrix4<f64>, ev: &[C64; 4]) -> Vec<Mode> {
+pub fn identify_modes(motion: Motion, a: &Matrix4<f64>, ev: &[C64; 4]) -> Vec<ModeRoot> {
     let named = match motion {
         Motion::Longitudinal => modes::identify_longitudinal(ev),
         Motion::Lateral => modes::identify_lateral(ev, |l| {
@@ -62,7 +62,7 @@ pub fn identify_modes(motion: Motion, a: &Matrix4<f64>, ev: &[C64; 4]) -> Vec<Mo
         .map(|m| {
             let e = m.eigenvalues.first().copied().unwrap_or([f64::NAN, 0.0]);
             let l = C64::new(e[0], e[1]);
-            let mut out = mode(&m.name, l);
+            let mut out = mode(m.name, l);
             if let Some(w) = m.wn {
                 out.wn = w;
             }
@@ -101,7 +101,7 @@ pub struct MotionAnalysis {
     /// Every eigenvalue has a negative real part.
     pub eig_stable: bool,
     /// Identified modes.
-    pub modes: Vec<Mode>,
+    pub modes: Vec<ModeRoot>,
     /// W at every state of the box.
     pub states: Vec<StateResult>,
     /// Largest W over the box.
@@ -112,7 +112,7 @@ pub struct MotionAnalysis {
     /// `certified` a verified certificate.
     pub wfm_stable: bool,
     /// The certified strategy's verdict (always computed: it is cheap and shown beside).
-    pub lyapunov: Verdict,
+    pub lyapunov: Certification,
     /// Why constant weights cannot certify this system: (state index, A_kk ≥ 0), if so.
     pub constant_weight_obstruction: Option<(usize, f64)>,
 }

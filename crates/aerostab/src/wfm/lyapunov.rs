@@ -43,7 +43,7 @@ pub struct Certificate {
 
 /// Outcome of the certified strategy for one system.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub enum Verdict {
+pub enum Certification {
     /// A verified certificate exists: A is asymptotically stable.
     Certified(Box<Certificate>),
     /// No certificate: the reason, in words (singular Lyapunov operator, P not positive
@@ -51,16 +51,16 @@ pub enum Verdict {
     NotCertified(String),
 }
 
-impl Verdict {
+impl Certification {
     /// True when a certificate was found and verified.
     pub fn is_certified(&self) -> bool {
-        matches!(self, Verdict::Certified(_))
+        matches!(self, Certification::Certified(_))
     }
     /// The certificate, if any.
     pub fn certificate(&self) -> Option<&Certificate> {
         match self {
-            Verdict::Certified(c) => Some(c),
-            Verdict::NotCertified(_) => None,
+            Certification::Certified(c) => Some(c),
+            Certification::NotCertified(_) => None,
         }
     }
 }
@@ -139,10 +139,10 @@ fn symmetric_extremes(m: &Matrix4<f64>) -> Option<(f64, f64)> {
 /// Searches for and verifies a quadratic Lyapunov certificate for ẋ = A x with the given
 /// positive definite Q (use [`certify`] for Q = I). Never returns `Certified` for a matrix with
 /// an eigenvalue of non-negative real part (see the module documentation for why).
-pub fn certify_with_q(a: &Matrix4<f64>, q: &Matrix4<f64>) -> Verdict {
+pub fn certify_with_q(a: &Matrix4<f64>, q: &Matrix4<f64>) -> Certification {
     let p = match solve_lyapunov(a, q) {
         Ok(p) => p,
-        Err(e) => return Verdict::NotCertified(e.to_string()),
+        Err(e) => return Certification::NotCertified(e.to_string()),
     };
     let eps = f64::EPSILON;
     let norm_a = a.norm();
@@ -155,12 +155,12 @@ pub fn certify_with_q(a: &Matrix4<f64>, q: &Matrix4<f64>) -> Verdict {
     let tau_s = 64.0 * eps * (2.0 * norm_a * norm_p + norm_q);
     let ident = Matrix4::<f64>::identity();
     if (p - ident * tau_p).cholesky().is_none() {
-        return Verdict::NotCertified(
+        return Certification::NotCertified(
             "P from Aᵀ P + P A = −Q is not positive definite: A is not stable".into(),
         );
     }
     if (s - ident * tau_s).cholesky().is_none() {
-        return Verdict::NotCertified(
+        return Certification::NotCertified(
             "−(Aᵀ P + P A) recomputed from P is not positive definite within rounding \
              (A is unstable or too close to the stability boundary to certify)"
                 .into(),
@@ -168,10 +168,12 @@ pub fn certify_with_q(a: &Matrix4<f64>, q: &Matrix4<f64>) -> Verdict {
     }
     let (Some((p_min, p_max)), Some((s_min, _))) = (symmetric_extremes(&p), symmetric_extremes(&s))
     else {
-        return Verdict::NotCertified("symmetric eigenvalue iteration did not converge".into());
+        return Certification::NotCertified(
+            "symmetric eigenvalue iteration did not converge".into(),
+        );
     };
     let residual = (lhs + q).norm() / norm_q.max(f64::MIN_POSITIVE);
-    Verdict::Certified(Box::new(Certificate {
+    Certification::Certified(Box::new(Certificate {
         p: to_array(&p),
         q: to_array(q),
         p_min_eigenvalue: p_min,
@@ -183,7 +185,7 @@ pub fn certify_with_q(a: &Matrix4<f64>, q: &Matrix4<f64>) -> Verdict {
 }
 
 /// [`certify_with_q`] with Q = I.
-pub fn certify(a: &Matrix4<f64>) -> Verdict {
+pub fn certify(a: &Matrix4<f64>) -> Certification {
     certify_with_q(a, &Matrix4::identity())
 }
 

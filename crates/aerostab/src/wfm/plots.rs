@@ -849,7 +849,7 @@ pub fn root_locus_figures(result: &SweepResult) -> Vec<(String, PanelFigure)> {
                     }
                 }
                 for md in &a.modes {
-                    if slow(&md.name) {
+                    if slow(md.name.as_str()) {
                         let (re, im) = (md.eigenvalue[0], md.eigenvalue[1]);
                         slow_pts.push((re, im));
                         slow_pts.push((re, -im));
@@ -860,20 +860,20 @@ pub fn root_locus_figures(result: &SweepResult) -> Vec<(String, PanelFigure)> {
                         }
                     }
                 }
-                let named = a.modes.iter().all(|x| !x.name.ends_with("_other"));
+                let named = a.modes.iter().all(|x| !x.name.as_str().ends_with("_other"));
                 if ann_all.is_empty() && ann_zoom.is_empty() && (named || ci + 1 == cases.len()) {
                     for md in &a.modes {
                         let at = (md.eigenvalue[0], md.eigenvalue[1]);
-                        let name = md.name.replace('_', " ");
-                        if slow(&md.name) {
+                        let name = md.name.as_str().replace('_', " ");
+                        if slow(md.name.as_str()) {
                             ann_zoom.push((name.clone(), at));
                         } else {
                             ann_all.push((name, at));
                         }
                     }
-                    if let Some(p) = a.modes.iter().find(|x| slow(&x.name)) {
+                    if let Some(p) = a.modes.iter().find(|x| slow(x.name.as_str())) {
                         ann_all.push((
-                            format!("{} (zoom →)", p.name.replace('_', " ")),
+                            format!("{} (zoom →)", p.name.as_str().replace('_', " ")),
                             (p.eigenvalue[0], p.eigenvalue[1]),
                         ));
                     }

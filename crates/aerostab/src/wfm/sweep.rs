@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::units::RAD_PER_DEG;
 use crate::wfm::analysis::{analyse_motion, MotionAnalysis};
 use crate::wfm::case::{case_model, CaseModel, FlightCase, LateralControl};
-use crate::wfm::lyapunov::Verdict;
+use crate::wfm::lyapunov::Certification;
 use crate::wfm::state_box::{Motion, StateBox};
 use crate::wfm::table::DerivativeTable;
 use crate::wfm::weights::{MotionSystem, WeightStrategy};
@@ -301,7 +301,7 @@ pub fn summary_json(result: &SweepResult) -> serde_json::Value {
                 if a.eig_stable {
                     eig_stable += 1;
                 }
-                if let Verdict::Certified(cert) = &a.lyapunov {
+                if let Certification::Certified(cert) = &a.lyapunov {
                     certified += 1;
                     min_margin = min_margin.min(cert.decay_rate_bound);
                 }
