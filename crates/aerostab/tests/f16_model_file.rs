@@ -1,13 +1,13 @@
-//! The model-file format: the shipped `aircraft/f16/` files read from disk give the same model
-//! as the embedded copy, and broken files give errors naming the file, the line and the key
-//! (never a panic): negative mass, NaN, duplicate and non-monotonic breakpoints, ragged rows,
+//! The model-file format: the shipped `crates/aerostab/data/f16/` files read from disk give the
+//! same model as the embedded copy, and broken files give errors naming the file, the line and
+//! the key (never a panic): negative mass, NaN, duplicate and non-monotonic breakpoints, ragged rows,
 //! missing keys, TOML syntax errors.
 
 use aerostab::model::Aircraft;
 use std::path::{Path, PathBuf};
 
 fn f16_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../aircraft/f16")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("data/f16")
 }
 
 /// Copies the F-16 files to a fresh temporary directory, applies `edit(file name, text)`.

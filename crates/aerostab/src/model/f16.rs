@@ -1,68 +1,65 @@
 //! The embedded F-16 model of Stevens, Lewis & Johnson, *Aircraft Control and Simulation*
-//! (3rd ed., 2015), Appendix A (NASA TP-1538 data): the files of `aircraft/f16/` compiled into
-//! the library, so `--aircraft f16` works from any directory. They are also the reference
-//! example of the model-file format.
+//! (3rd ed., 2015), Appendix A (NASA TP-1538 data): the files of `crates/aerostab/data/f16/`
+//! compiled into the library (inside the crate, so it packages), so `--aircraft f16` works
+//! from any directory. They are also the reference example of the model-file format.
 
 use super::Aircraft;
 use std::path::{Path, PathBuf};
 
-/// The model files of `aircraft/f16/`, by name.
+/// The model files of `crates/aerostab/data/f16/`, by name.
 pub const FILES: [(&str, &str); 14] = [
-    (
-        "f16.toml",
-        include_str!("../../../../aircraft/f16/f16.toml"),
-    ),
+    ("f16.toml", include_str!("../../data/f16/f16.toml")),
     (
         "aero_cx_alpha_el.csv",
-        include_str!("../../../../aircraft/f16/aero_cx_alpha_el.csv"),
+        include_str!("../../data/f16/aero_cx_alpha_el.csv"),
     ),
     (
         "aero_cz_alpha.csv",
-        include_str!("../../../../aircraft/f16/aero_cz_alpha.csv"),
+        include_str!("../../data/f16/aero_cz_alpha.csv"),
     ),
     (
         "aero_cm_alpha_el.csv",
-        include_str!("../../../../aircraft/f16/aero_cm_alpha_el.csv"),
+        include_str!("../../data/f16/aero_cm_alpha_el.csv"),
     ),
     (
         "aero_cl_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_cl_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_cl_alpha_beta.csv"),
     ),
     (
         "aero_cn_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_cn_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_cn_alpha_beta.csv"),
     ),
     (
         "aero_dlda_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_dlda_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_dlda_alpha_beta.csv"),
     ),
     (
         "aero_dldr_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_dldr_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_dldr_alpha_beta.csv"),
     ),
     (
         "aero_dnda_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_dnda_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_dnda_alpha_beta.csv"),
     ),
     (
         "aero_dndr_alpha_beta.csv",
-        include_str!("../../../../aircraft/f16/aero_dndr_alpha_beta.csv"),
+        include_str!("../../data/f16/aero_dndr_alpha_beta.csv"),
     ),
     (
         "aero_damping_alpha.csv",
-        include_str!("../../../../aircraft/f16/aero_damping_alpha.csv"),
+        include_str!("../../data/f16/aero_damping_alpha.csv"),
     ),
     (
         "engine_thrust_idle.csv",
-        include_str!("../../../../aircraft/f16/engine_thrust_idle.csv"),
+        include_str!("../../data/f16/engine_thrust_idle.csv"),
     ),
     (
         "engine_thrust_mil.csv",
-        include_str!("../../../../aircraft/f16/engine_thrust_mil.csv"),
+        include_str!("../../data/f16/engine_thrust_mil.csv"),
     ),
     (
         "engine_thrust_max.csv",
-        include_str!("../../../../aircraft/f16/engine_thrust_max.csv"),
+        include_str!("../../data/f16/engine_thrust_max.csv"),
     ),
 ];
 
@@ -75,13 +72,13 @@ pub fn try_stevens_lewis() -> crate::Result<Aircraft> {
             .find(|(n, _)| *n == name)
             .map(|(n, t)| {
                 (
-                    PathBuf::from(format!("<embedded>/aircraft/f16/{n}")),
+                    PathBuf::from(format!("<embedded>/data/f16/{n}")),
                     t.to_string(),
                 )
             })
             .ok_or_else(|| {
                 crate::Error::input(
-                    "<embedded>/aircraft/f16/f16.toml",
+                    "<embedded>/data/f16/f16.toml",
                     None,
                     name,
                     "no such embedded table",
@@ -90,7 +87,7 @@ pub fn try_stevens_lewis() -> crate::Result<Aircraft> {
     };
     super::file::from_str(
         FILES[0].1,
-        Path::new("<embedded>/aircraft/f16/f16.toml"),
+        Path::new("<embedded>/data/f16/f16.toml"),
         &reader,
     )
 }

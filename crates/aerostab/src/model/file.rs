@@ -1,5 +1,6 @@
 //! Reading model files: one TOML file naming CSV tables that sit beside it (format in
-//! `docs/nonlinear-model-format.md`; the embedded F-16 in `aircraft/f16/` is the example).
+//! `docs/nonlinear-model-format.md`; the embedded F-16 in `crates/aerostab/data/f16/` is the
+//! example).
 //! Errors name the file, the line and the key; quantities are converted to SI on load
 //! (`units = "imperial"`: ft, slug, lbf, slug ft², ft/s², thrust tables in lbf over ft).
 
