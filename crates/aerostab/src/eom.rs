@@ -165,7 +165,7 @@ pub fn rigid_body(
     let psi_dot = (qsph + r * cph) / cth;
 
     let k = &ac.inertia_constants.0;
-    let hx = ac.mass.engine_momentum;
+    let hx = ac.engine_momentum;
     let qsb = qs * ac.geometry.span;
     let p_dot = (k[0] * r + k[1] * p + k[3] * hx) * q + qsb * (k[2] * c.cl + k[3] * c.cn);
     let q_dot =

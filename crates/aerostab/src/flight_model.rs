@@ -17,7 +17,8 @@
 //! is on the per-grid-point hot path, and the analyses are generic (monomorphised) over it.
 
 use crate::error::{Error, Result};
-pub use crate::linear::model::{MassProperties, Reference as ReferenceGeometry};
+pub use crate::mass::MassProperties;
+pub use crate::reference::ReferenceGeometry;
 
 /// Air data at one altitude (SI): what an atmosphere model gives.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

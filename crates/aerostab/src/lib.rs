@@ -6,6 +6,7 @@
 //! | stage | modules |
 //! |---|---|
 //! | environment | [`atmosphere`] (ISA 1976), [`units`] |
+//! | core types | [`mass`] ([`MassProperties`]), [`reference`] ([`ReferenceGeometry`]), [`flight_model`] (the one model interface) |
 //! | aircraft models | [`linear`] (stability-derivative models), [`model`] (nonlinear tables, F-16), [`geometry`] (derivatives from geometry), [`jsbsim`] (JSBSim XML) |
 //! | equations of motion | [`eom`] |
 //! | trim | [`trim`] |
@@ -30,12 +31,16 @@ pub mod geometry;
 pub mod jsbsim;
 pub mod linear;
 pub mod linearise;
+pub mod mass;
 pub mod model;
 pub mod modes;
 pub mod plot;
+pub mod reference;
 pub mod simulate;
 pub mod trim;
 pub mod units;
 pub mod wfm;
 
 pub use error::{Error, Result};
+pub use mass::MassProperties;
+pub use reference::ReferenceGeometry;

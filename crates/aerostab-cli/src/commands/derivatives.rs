@@ -130,7 +130,7 @@ fn json(g: &geometry::Geometry, est: &[Estimate]) -> serde_json::Value {
     json!({
         "geometry": g.name,
         "file": g.source.display().to_string(),
-        "reference": {"area_m2": r.area, "span_m": r.span, "chord_m": r.chord, "xref_m": r.xref},
+        "reference": {"area_m2": r.area, "span_m": r.span, "chord_m": r.chord, "xref_m": g.xref},
         "units": "per radian; rates w.r.t. p b/2V, q c/2V, r b/2V, alphadot c/2V; stability axes",
         "control_convention": CONTROL_CONVENTION,
         "cases": cases,
@@ -142,7 +142,7 @@ fn write_csv(w: &mut dyn Write, g: &geometry::Geometry, est: &[Estimate]) -> std
     writeln!(
         w,
         "# {}: derivatives per radian (rates per p b/2V, q c/2V, r b/2V, alphadot c/2V), stability axes; S = {} m^2, b = {} m, c = {} m, xref = {:?} m",
-        g.name, r.area, r.span, r.chord, r.xref
+        g.name, r.area, r.span, r.chord, g.xref
     )?;
     writeln!(w, "# {CONTROL_CONVENTION}")?;
     let ck = control_keys(est);
@@ -193,7 +193,7 @@ fn print_table(g: &geometry::Geometry, est: &[Estimate]) {
     let r = &g.reference;
     println!(
         "{}: S = {} m², b = {} m, c̄ = {} m, xref = ({}, {}, {}) m; derivatives per rad, rates nondimensional, stability axes",
-        g.name, r.area, r.span, r.chord, r.xref[0], r.xref[1], r.xref[2]
+        g.name, r.area, r.span, r.chord, g.xref[0], g.xref[1], g.xref[2]
     );
     let cols = [
         "CL", "CD", "CLa", "Cma", "Cmq", "CYb", "Clb", "Cnb", "Clp", "Cnr",

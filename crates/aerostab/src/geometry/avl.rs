@@ -11,7 +11,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{Camber, Control, Geometry, Reference, Section, Surface, SurfaceRole};
+use super::{Camber, Control, Geometry, ReferenceGeometry, Section, Surface, SurfaceRole};
 use crate::error::{Error, Result};
 
 struct Lines {
@@ -163,12 +163,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Geometry> {
     Ok(Geometry {
         name: title,
         source: path.to_path_buf(),
-        reference: Reference {
+        reference: ReferenceGeometry {
             area: r[0],
             chord: r[1],
             span: r[2],
-            xref: [x[0], x[1], x[2]],
         },
+        xref: [x[0], x[1], x[2]],
         mach: Some(mach[0]),
         surfaces,
         fuselages: Vec::new(),

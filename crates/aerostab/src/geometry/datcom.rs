@@ -427,7 +427,7 @@ impl Datcom {
         Some((
             a,
             self.eta_h() * h.area / self.geom.reference.area,
-            h.x_ac() - self.geom.reference.xref[0],
+            h.x_ac() - self.geom.xref[0],
             h.alpha0,
         ))
     }
@@ -459,8 +459,8 @@ impl Datcom {
                 let side =
                     0.724 + 3.06 * sv / (1.0 + self.wing.sweep_c4.cos()) + 0.009 * self.wing.aspect;
                 // fin aerodynamic centre: quarter MAC, at the chord-weighted height (MAC height)
-                let zv = v.z_mean - r.xref[2];
-                let lv = v.x_ac() - r.xref[0];
+                let zv = v.z_mean - self.geom.xref[2];
+                let lv = v.x_ac() - self.geom.xref[0];
                 (-a * sv * side, zv, lv)
             })
             .collect()
@@ -488,7 +488,7 @@ impl Datcom {
         let kwb = self.k_wb();
         let sw = w.area / s;
         let deda = self.downwash_gradient(mach);
-        let x_ref = r.xref[0];
+        let x_ref = self.geom.xref[0];
         let cla_w = kwb * aw * sw;
         let cl_w = cla_w * (alpha - w.alpha0);
         let cm_ac_w = {
@@ -694,7 +694,7 @@ impl Datcom {
                     let fi = lattice::scale(st.normal0, mag);
                     let at = lattice::add(st.le, [0.25 * st.chord, 0.0, 0.0]);
                     f = lattice::add(f, fi);
-                    m = lattice::add(m, lattice::cross(lattice::sub(at, r.xref), fi));
+                    m = lattice::add(m, lattice::cross(lattice::sub(at, self.geom.xref), fi));
                 }
             }
             let co = lattice::stability_coefficients(f, m, alpha, r, 0.5);

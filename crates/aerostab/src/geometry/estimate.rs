@@ -12,7 +12,7 @@ use rayon::prelude::*;
 
 use super::datcom::Datcom;
 use super::lattice::{Lattice, State};
-use super::{Geometry, Reference, Table};
+use super::{Geometry, ReferenceGeometry, Table};
 use crate::error::{Error, Result};
 
 /// The 21 nondimensional keys of the linear model file, in output order.
@@ -80,8 +80,10 @@ pub struct Estimate {
     /// Further results: Cm (pitching moment at this alpha), CY/Cl/Cn, CD0, Xnp (neutral point x,
     /// m, geometry axes), …
     pub extra: Table,
-    /// Reference quantities used.
-    pub reference: Reference,
+    /// Reference quantities used (S, b, c̄).
+    pub reference: ReferenceGeometry,
+    /// Moment reference point used (x aft, y right, z up), m.
+    pub xref: [f64; 3],
 }
 
 const DM: f64 = 0.01;
@@ -272,7 +274,7 @@ fn vlm_case(
     extra.insert("CD0".into(), inc.get("CD").copied().unwrap_or(0.0));
     extra.insert("CDi".into(), t.get("CD").copied().unwrap_or(0.0));
     let cla = nd["CLa"];
-    let xnp = geom.reference.xref[0] - nd["Cma"] / cla * geom.reference.chord;
+    let xnp = geom.xref[0] - nd["Cma"] / cla * geom.reference.chord;
     extra.insert("Xnp".into(), xnp);
     Ok(Estimate {
         sample: DerivativeSample {
@@ -286,6 +288,7 @@ fn vlm_case(
         sources: src,
         extra,
         reference: geom.reference,
+        xref: geom.xref,
     })
 }
 
@@ -325,6 +328,7 @@ fn datcom_case(
         sources: src,
         extra,
         reference: geom.reference,
+        xref: geom.xref,
     })
 }
 
@@ -434,12 +438,12 @@ mod tests {
             method: Method::Vlm,
             sources: BTreeMap::new(),
             extra: Table::new(),
-            reference: Reference {
+            reference: ReferenceGeometry {
                 area: 1.0,
                 span: 1.0,
                 chord: 1.0,
-                xref: [0.0; 3],
             },
+            xref: [0.0; 3],
         }
     }
 
@@ -447,12 +451,12 @@ mod tests {
         Geometry {
             name: "t".into(),
             source: "g.toml".into(),
-            reference: Reference {
+            reference: ReferenceGeometry {
                 area: 1.0,
                 span: 1.0,
                 chord: 1.0,
-                xref: [0.0; 3],
             },
+            xref: [0.0; 3],
             mach: None,
             surfaces: Vec::new(),
             fuselages: Vec::new(),

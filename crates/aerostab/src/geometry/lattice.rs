@@ -595,7 +595,7 @@ pub fn stability_coefficients(
     f: V3,
     m: V3,
     alpha: f64,
-    r: &super::Reference,
+    r: &super::ReferenceGeometry,
     qbar: f64,
 ) -> Coefficients {
     let qs = qbar * r.area;
@@ -626,7 +626,9 @@ pub struct Lattice {
     pub controls: Vec<String>,
     /// Mach number of the Prandtl–Glauert transformation.
     pub mach: f64,
-    reference: super::Reference,
+    reference: super::ReferenceGeometry,
+    /// Moment reference point, geometry axes, m ([`Geometry::xref`]).
+    xref: V3,
     lu: nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>,
     /// Induced velocity at control points per unit Γ_j, components x, y, z.
     vcp: [DMatrix<f64>; 3],
@@ -720,6 +722,7 @@ impl Lattice {
             controls,
             mach,
             reference: geom.reference,
+            xref: geom.xref,
             lu,
             vcp,
             vbm,
@@ -753,7 +756,7 @@ impl Lattice {
 
     /// Onset velocity (free stream minus rotation) at a point.
     fn onset(&self, vinf: V3, omega: V3, p: V3) -> V3 {
-        sub(vinf, cross(omega, sub(p, self.reference.xref)))
+        sub(vinf, cross(omega, sub(p, self.xref)))
     }
 
     /// Circulations Γ (unit speed) for state `s` with all controls neutral.
@@ -801,7 +804,7 @@ impl Lattice {
     fn panel_load(&self, p: &Panel, v: V3, vinf: V3, om: V3, gamma: f64) -> (V3, V3) {
         let fb = scale(cross(v, sub(p.b, p.a)), gamma);
         let mut f = fb;
-        let mut m = cross(sub(p.force_point, self.reference.xref), fb);
+        let mut m = cross(sub(p.force_point, self.xref), fb);
         if let Some((xte_a, xte_b)) = p.legs_to_te {
             // leg a runs from the trailing edge to a (upstream), leg b from b to the edge
             for (start, end) in [
@@ -811,7 +814,7 @@ impl Lattice {
                 let mid = scale(add(start, end), 0.5);
                 let fl = scale(cross(self.onset(vinf, om, mid), sub(end, start)), gamma);
                 f = add(f, fl);
-                m = add(m, cross(sub(mid, self.reference.xref), fl));
+                m = add(m, cross(sub(mid, self.xref), fl));
             }
         }
         (f, m)

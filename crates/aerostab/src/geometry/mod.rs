@@ -12,8 +12,9 @@
 //! signs (positive aileron rolls right, `Cl > 0`; the aileron of an AVL-style definition is
 //! reported as δa = −δ_file, see [`estimate::control_output_sign`]).
 //!
-//! Geometry axes are AVL's: x aft, y right (starboard), z up, metres; the moment reference
-//! point (normally the centre of gravity) is [`Reference::xref`].
+//! Geometry axes are AVL's: x aft, y right (starboard), z up, metres; the reference geometry
+//! (S, b, c̄) is the library's one [`ReferenceGeometry`] ([`Geometry::reference`]) and the
+//! moment reference point (normally the centre of gravity) is [`Geometry::xref`].
 
 pub mod airfoil;
 pub mod avl;
@@ -36,19 +37,6 @@ pub use estimate::{
 /// Largest accepted chordwise or spanwise panel count of one surface (or one section
 /// interval): `n_chord`, `n_span` must be 1…200.
 pub const MAX_PANELS_PER_DIRECTION: usize = 200;
-
-/// Reference quantities for nondimensionalisation (SI).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Reference {
-    /// Reference area S, m².
-    pub area: f64,
-    /// Reference span b, m.
-    pub span: f64,
-    /// Reference (mean aerodynamic) chord c̄, m.
-    pub chord: f64,
-    /// Moment reference point (x aft, y right, z up), m: the centre of gravity.
-    pub xref: [f64; 3],
-}
 
 /// Role of a lifting surface in the semi-empirical build-up (the vortex lattice treats all
 /// surfaces alike).
@@ -142,9 +130,12 @@ pub struct Fuselage {
 }
 
 /// Mass properties of a geometry (SI, body axes about the centre of gravity): the linear
-/// core's [`crate::linear::MassProperties`], so a geometry's mass goes to the linear models
+/// library's one [`crate::MassProperties`], so a geometry's mass goes to the linear models
 /// unchanged.
-pub use crate::linear::MassProperties;
+pub use crate::mass::MassProperties;
+/// Reference geometry of a geometry (S, b, c̄; SI): the library's one
+/// [`crate::ReferenceGeometry`].
+pub use crate::reference::ReferenceGeometry;
 
 /// A complete aircraft geometry.
 #[derive(Debug, Clone, PartialEq)]
@@ -153,8 +144,11 @@ pub struct Geometry {
     pub name: String,
     /// File it was read from (for error messages).
     pub source: PathBuf,
-    /// Reference quantities.
-    pub reference: Reference,
+    /// Reference quantities S, b, c̄ (AVL's Sref, Bref, Cref).
+    pub reference: ReferenceGeometry,
+    /// Moment reference point (x aft, y right, z up), m: the centre of gravity (AVL's Xref,
+    /// Yref, Zref).
+    pub xref: [f64; 3],
     /// Default Mach number given by the file (AVL header), if any.
     pub mach: Option<f64>,
     /// Lifting surfaces.
@@ -184,12 +178,12 @@ impl Geometry {
                 ));
             }
         }
-        if r.xref.iter().any(|v| !v.is_finite()) {
+        if self.xref.iter().any(|v| !v.is_finite()) {
             return Err(Error::input(
                 p,
                 None,
                 "xref",
-                format!("moment reference point must be finite, got {:?}", r.xref),
+                format!("moment reference point must be finite, got {:?}", self.xref),
             ));
         }
         if let Some(cd0) = self.cd0 {

@@ -8,7 +8,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use super::{
-    Camber, Control, Fuselage, Geometry, MassProperties, Reference, Section, Surface, SurfaceRole,
+    Camber, Control, Fuselage, Geometry, MassProperties, ReferenceGeometry, Section, Surface,
+    SurfaceRole,
 };
 use crate::error::{line_of_offset, Error, Result};
 use crate::units::UnitSystem;
@@ -138,12 +139,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Geometry> {
     let lu = units.length_to_si();
     let rs = f.reference.span();
     let r = f.reference.into_inner();
-    let reference = Reference {
+    let reference = ReferenceGeometry {
         area: r.area * lu * lu,
         span: r.span * lu,
         chord: r.chord * lu,
-        xref: [r.xref[0] * lu, r.xref[1] * lu, r.xref[2] * lu],
     };
+    let xref = [r.xref[0] * lu, r.xref[1] * lu, r.xref[2] * lu];
     for (k, v) in [("area", r.area), ("span", r.span), ("chord", r.chord)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(Error::input(
@@ -305,6 +306,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Geometry> {
         }),
         source: path.to_path_buf(),
         reference,
+        xref,
         mach: f.mach,
         surfaces,
         fuselages,

@@ -31,8 +31,7 @@ use super::JsbsimModel;
 use crate::error::{Error, Result};
 use crate::model::table::{ColumnSymmetry, Table1, Table2};
 use crate::model::{
-    AeroTables, Aircraft, AtmosphereModel, ControlLimits, DataPolicy, Engine, Geometry,
-    InertiaConstants, MassProperties,
+    AeroTables, Aircraft, AtmosphereModel, ControlLimits, DataPolicy, Engine, InertiaConstants,
 };
 use std::path::Path;
 
@@ -338,6 +337,8 @@ pub fn to_aircraft(model: &JsbsimModel, opt: &AdapterOptions) -> Result<Aircraft
     };
     let t1 = |v: Vec<f64>| Table1::new(alphas.clone(), v);
     let [d0, d1, d2, d3, d4, d5, d6, d7, d8] = damping;
+    let mp = &model.mass;
+    let xcg = 0.25 + (mp.cg[0] - model.metrics.aero_rp[0]) / c;
     let aero = AeroTables {
         cx: t2(&alphas, &els, cx)?,
         cz: t1(cz)?,
@@ -367,19 +368,11 @@ pub fn to_aircraft(model: &JsbsimModel, opt: &AdapterOptions) -> Result<Aircraft
         elevator_norm: ne,
         aileron_norm: na,
         rudder_norm: nr,
+        xcg_ref: xcg,
         shared_alpha: false,
     }
     .with_shared_alpha();
-    let mp = &model.mass;
-    let mass = MassProperties {
-        mass: mp.mass,
-        ixx: mp.ixx(),
-        iyy: mp.iyy(),
-        izz: mp.izz(),
-        ixz: mp.ixz(),
-        engine_momentum: 0.0,
-    };
-    let xcg = 0.25 + (mp.cg[0] - model.metrics.aero_rp[0]) / c;
+    let mass = mp.mass_properties();
     let flat = |t: f64| {
         Table2::new(
             vec![
@@ -397,14 +390,10 @@ pub fn to_aircraft(model: &JsbsimModel, opt: &AdapterOptions) -> Result<Aircraft
             "{} read by aerostab::jsbsim and sampled onto the Stevens & Lewis build-up (aerostab::jsbsim::adapter)",
             model.path.display()
         ),
-        geometry: Geometry {
-            area: model.metrics.wing_area,
-            span: b,
-            chord: c,
-            xcg_ref: xcg,
-        },
+        geometry: model.metrics.reference_geometry(),
         inertia_constants: InertiaConstants::from_inertia(&mass),
         mass,
+        engine_momentum: 0.0,
         xcg,
         limits: ControlLimits {
             elevator: el_lim,

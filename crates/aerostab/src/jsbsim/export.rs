@@ -208,7 +208,7 @@ pub fn write_model(
             ("area", f(ac.geometry.area)),
             ("span", f(ac.geometry.span)),
             ("chord", f(ac.geometry.chord)),
-            ("xcg_ref", f(ac.geometry.xcg_ref)),
+            ("xcg_ref", f(ac.aero.xcg_ref)),
             ("xcg", f(ac.xcg)),
         ],
     );
@@ -220,7 +220,7 @@ pub fn write_model(
             ("iyy", f(ac.mass.iyy)),
             ("izz", f(ac.mass.izz)),
             ("ixz", f(ac.mass.ixz)),
-            ("engine_angular_momentum", f(ac.mass.engine_momentum)),
+            ("engine_angular_momentum", f(ac.engine_momentum)),
         ],
     );
     sec(

@@ -315,22 +315,10 @@ impl FlightModel for JsbsimAircraft {
         &self.source
     }
     fn mass_properties(&self) -> MassProperties {
-        let m = &self.model.mass;
-        MassProperties {
-            mass: m.mass,
-            ixx: m.ixx(),
-            iyy: m.iyy(),
-            izz: m.izz(),
-            ixz: m.ixz(),
-        }
+        self.model.mass.mass_properties()
     }
     fn reference(&self) -> ReferenceGeometry {
-        let m = &self.model.metrics;
-        ReferenceGeometry {
-            area: m.wing_area,
-            span: m.wing_span,
-            chord: m.chord,
-        }
+        self.model.metrics.reference_geometry()
     }
     fn gravity(&self) -> f64 {
         crate::units::G0

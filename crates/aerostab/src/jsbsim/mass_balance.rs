@@ -20,6 +20,7 @@
 use super::metrics::to_body;
 use super::xml::{Ctx, Quantity};
 use crate::error::Result;
+use crate::mass::MassProperties;
 use nalgebra::{Matrix3, Vector3};
 
 /// A named point mass (pilot, payload, fuel tank), SI, structural frame.
@@ -35,9 +36,11 @@ pub struct PointMass {
     pub own_inertia: [f64; 3],
 }
 
-/// Mass properties of the loaded aircraft, SI.
+/// How the loaded aircraft's mass is built up (JSBSim's FGMassBalance), SI: empty mass, point
+/// masses and tank fuel, and the totals. [`MassBalance::mass_properties`] gives the library's
+/// one [`crate::MassProperties`] (mass and body-axis inertias about the total CG).
 #[derive(Debug, Clone, serde::Serialize)]
-pub struct MassProperties {
+pub struct MassBalance {
     /// Empty mass, kg.
     pub empty_mass: f64,
     /// Empty-weight CG, structural frame, m.
@@ -54,7 +57,19 @@ pub struct MassProperties {
     pub inertia: [[f64; 3]; 3],
 }
 
-impl MassProperties {
+impl MassBalance {
+    /// Total mass and body-axis inertias about the total CG (Ixz with the Stevens & Lewis
+    /// sign, see [`MassBalance::ixz`]): the library's one mass-properties type.
+    pub fn mass_properties(&self) -> MassProperties {
+        MassProperties {
+            mass: self.mass,
+            ixx: self.ixx(),
+            iyy: self.iyy(),
+            izz: self.izz(),
+            ixz: self.ixz(),
+        }
+    }
+
     /// Ixx, kg·m².
     pub fn ixx(&self) -> f64 {
         self.inertia[0][0]
@@ -77,7 +92,7 @@ impl MassProperties {
         ctx: &Ctx,
         node: roxmltree::Node,
         tanks: Vec<PointMass>,
-    ) -> Result<MassProperties> {
+    ) -> Result<MassBalance> {
         let negated = match node.attribute("negated_crossproduct_inertia") {
             None | Some("true") => true,
             Some("false") => false,
@@ -187,7 +202,7 @@ impl MassProperties {
         empty_cg: [f64; 3],
         empty_inertia: [[f64; 3]; 3],
         point_masses: Vec<PointMass>,
-    ) -> MassProperties {
+    ) -> MassBalance {
         let mut mass = empty_mass;
         let mut moment = Vector3::from(empty_cg) * empty_mass;
         for p in &point_masses {
@@ -210,7 +225,7 @@ impl MassProperties {
             [j[(1, 0)], j[(1, 1)], j[(1, 2)]],
             [j[(2, 0)], j[(2, 1)], j[(2, 2)]],
         ];
-        MassProperties {
+        MassBalance {
             empty_mass,
             empty_cg,
             empty_inertia,
@@ -270,7 +285,7 @@ mod tests {
             own_inertia: [0.0; 3],
         };
         let j0 = [[10.0, 0.0, -1.0], [0.0, 20.0, 0.0], [-1.0, 0.0, 30.0]];
-        let m = MassProperties::combine(1000.0, [1.0, 0.0, 2.0], j0, vec![pm(1.0), pm(-1.0)]);
+        let m = MassBalance::combine(1000.0, [1.0, 0.0, 2.0], j0, vec![pm(1.0), pm(-1.0)]);
         assert!((m.mass - 1100.0).abs() < 1e-12);
         assert!(m
             .cg

@@ -8,6 +8,7 @@
 
 use super::xml::{Ctx, Quantity};
 use crate::error::Result;
+use crate::reference::ReferenceGeometry;
 use crate::units::M_PER_FT;
 use std::collections::HashMap;
 
@@ -44,6 +45,15 @@ pub fn to_body(r: [f64; 3], cg: [f64; 3]) -> [f64; 3] {
 }
 
 impl Metrics {
+    /// Wing area, span and chord as the library's one [`ReferenceGeometry`].
+    pub fn reference_geometry(&self) -> ReferenceGeometry {
+        ReferenceGeometry {
+            area: self.wing_area,
+            span: self.wing_span,
+            chord: self.chord,
+        }
+    }
+
     /// Reads `<metrics>`. Wing area, span and chord are required; AERORP is required.
     pub(crate) fn read(ctx: &Ctx, node: roxmltree::Node) -> Result<Metrics> {
         let mut m = Metrics::default();

@@ -38,7 +38,7 @@ pub use aero::{
 };
 pub use compile::InputInfo;
 pub use flight::JsbsimAircraft;
-pub use mass_balance::MassProperties;
+pub use mass_balance::MassBalance;
 pub use metrics::Metrics;
 pub use propulsion::ThrustLine;
 
@@ -61,7 +61,7 @@ pub struct JsbsimModel {
     /// Reference geometry.
     pub metrics: Metrics,
     /// Mass, CG and inertia (empty + point masses + fuel).
-    pub mass: MassProperties,
+    pub mass: MassBalance,
     /// One thrust line per engine.
     pub thrust_lines: Vec<ThrustLine>,
     /// The aerodynamics.
@@ -136,7 +136,7 @@ impl JsbsimModel {
             )
         })?;
         let n_tanks = tanks.len();
-        let mass = MassProperties::read(&ctx, mb, tanks)?;
+        let mass = MassBalance::read(&ctx, mb, tanks)?;
         report.read.push(format!(
             "<mass_balance> (line {}): {} point masses, {n_tanks} tanks; total mass {:.3} kg",
             ctx.line(mb),

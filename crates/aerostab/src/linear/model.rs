@@ -16,65 +16,10 @@ use nalgebra::{Matrix4, Vector4};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-/// Reference geometry for the nondimensional coefficients.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Reference {
-    /// Reference (wing) area S, m².
-    pub area: f64,
-    /// Reference span b, m.
-    pub span: f64,
-    /// Mean aerodynamic chord c̄, m.
-    pub chord: f64,
-}
-
-/// Mass and inertias in one axis system (body or stability, as stated where used).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct MassProperties {
-    /// Mass m, kg.
-    pub mass: f64,
-    /// Roll inertia Ixx, kg m².
-    pub ixx: f64,
-    /// Pitch inertia Iyy, kg m².
-    pub iyy: f64,
-    /// Yaw inertia Izz, kg m².
-    pub izz: f64,
-    /// Product of inertia Ixz = ∫ x z dm, kg m² (J = [[Ixx, −Ixz], [−Ixz, Izz]] in xz).
-    pub ixz: f64,
-}
+pub use crate::mass::MassProperties;
+pub use crate::reference::ReferenceGeometry as Reference;
 
 impl MassProperties {
-    /// Checks m, Ixx, Iyy, Izz > 0 and finite and Ixz² < Ixx Izz (positive-definite inertia
-    /// tensor); the error names the offending quantity.
-    pub fn validate(&self) -> Result<()> {
-        for (k, v) in [
-            ("mass", self.mass),
-            ("ixx", self.ixx),
-            ("iyy", self.iyy),
-            ("izz", self.izz),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::invalid(
-                    k,
-                    format!("must be a positive number, got {v}"),
-                ));
-            }
-        }
-        if !self.ixz.is_finite() {
-            return Err(Error::invalid("ixz", "is not a finite number"));
-        }
-        if self.ixz * self.ixz >= self.ixx * self.izz {
-            return Err(Error::invalid(
-                "ixz",
-                format!(
-                    "Ixz² = {:e} must be smaller than Ixx·Izz = {:e} (inertia tensor not positive definite)",
-                    self.ixz * self.ixz,
-                    self.ixx * self.izz
-                ),
-            ));
-        }
-        Ok(())
-    }
-
     /// The same body's inertias in stability axes (rotation by α0 about y, Etkin & Reid §4).
     pub fn body_to_stability(&self, alpha0: f64) -> MassProperties {
         let (ixx, izz, ixz) = rotate_inertia(self.ixx, self.izz, self.ixz, alpha0);

@@ -8,10 +8,10 @@ use super::air::AtmosphereModel;
 use super::csv;
 use super::engine::Engine;
 use super::table::{ColumnSymmetry, Table1, Table2};
-use super::{
-    AeroTables, Aircraft, ControlLimits, DataPolicy, Geometry, InertiaConstants, MassProperties,
-};
+use super::{AeroTables, Aircraft, ControlLimits, DataPolicy, InertiaConstants};
 use crate::error::{line_of_offset, Error, Result};
+use crate::mass::MassProperties;
+use crate::reference::ReferenceGeometry;
 use crate::units::{UnitSystem, RAD_PER_DEG};
 use std::path::{Path, PathBuf};
 
@@ -122,13 +122,14 @@ pub fn from_str(text: &str, path: &Path, tables: &TableReader) -> Result<Aircraf
         None => crate::units::G0,
     };
 
-    let geometry = Geometry {
+    let geometry = ReferenceGeometry {
         area: f.positive("geometry", "area", f.num("geometry", "area")?)? * len * len,
         span: f.positive("geometry", "span", f.num("geometry", "span")?)? * len,
         chord: f.positive("geometry", "chord", f.num("geometry", "chord")?)? * len,
-        xcg_ref: f.num("geometry", "xcg_ref")?,
     };
-    let xcg = f.num_opt("geometry", "xcg")?.unwrap_or(geometry.xcg_ref);
+    // The tables' moment reference (`[geometry] xcg_ref` in the file), kept with the tables.
+    let xcg_ref = f.num("geometry", "xcg_ref")?;
+    let xcg = f.num_opt("geometry", "xcg")?.unwrap_or(xcg_ref);
 
     let mass = match (f.num_opt("mass", "mass")?, f.num_opt("mass", "weight")?) {
         (Some(m), None) => f.positive("mass", "mass", m)? * mass_u,
@@ -144,8 +145,8 @@ pub fn from_str(text: &str, path: &Path, tables: &TableReader) -> Result<Aircraf
         iyy: f.positive("mass", "iyy", f.num("mass", "iyy")?)? * inertia_u,
         izz: f.positive("mass", "izz", f.num("mass", "izz")?)? * inertia_u,
         ixz: f.num_opt("mass", "ixz")?.unwrap_or(0.0) * inertia_u,
-        engine_momentum: f.num_opt("mass", "engine_angular_momentum")?.unwrap_or(0.0) * inertia_u,
     };
+    let engine_momentum = f.num_opt("mass", "engine_angular_momentum")?.unwrap_or(0.0) * inertia_u;
     if mp.ixx * mp.izz - mp.ixz * mp.ixz <= 0.0 {
         return Err(f.err(
             "mass",
@@ -238,6 +239,7 @@ pub fn from_str(text: &str, path: &Path, tables: &TableReader) -> Result<Aircraf
             f.num("aero", "aileron_norm_deg")?,
         )?,
         rudder_norm: f.positive("aero", "rudder_norm_deg", f.num("aero", "rudder_norm_deg")?)?,
+        xcg_ref,
         shared_alpha: false,
     }
     .with_shared_alpha();
@@ -273,6 +275,7 @@ pub fn from_str(text: &str, path: &Path, tables: &TableReader) -> Result<Aircraf
         source,
         geometry,
         mass: mp,
+        engine_momentum,
         inertia_constants,
         xcg,
         limits,

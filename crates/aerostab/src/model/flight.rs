@@ -79,22 +79,10 @@ impl FlightModel for TabulatedModel {
         &self.aircraft.source
     }
     fn mass_properties(&self) -> MassProperties {
-        let m = &self.aircraft.mass;
-        MassProperties {
-            mass: m.mass,
-            ixx: m.ixx,
-            iyy: m.iyy,
-            izz: m.izz,
-            ixz: m.ixz,
-        }
+        self.aircraft.mass
     }
     fn reference(&self) -> ReferenceGeometry {
-        let g = &self.aircraft.geometry;
-        ReferenceGeometry {
-            area: g.area,
-            span: g.span,
-            chord: g.chord,
-        }
+        self.aircraft.geometry
     }
     fn gravity(&self) -> f64 {
         self.aircraft.gravity
@@ -187,7 +175,7 @@ impl FlightModel for TabulatedModel {
                 qs * g.chord * co.cm,
                 qs * g.span * co.cn,
             ],
-            engine_momentum: [ac.mass.engine_momentum, 0.0, 0.0],
+            engine_momentum: [ac.engine_momentum, 0.0, 0.0],
             held_rates,
             thrust,
             out_of_data: co.out_of_data || t_out,

@@ -24,6 +24,8 @@ pub use engine::Engine;
 pub use flight::TabulatedModel;
 use table::{Table1, Table2};
 
+use crate::mass::MassProperties;
+use crate::reference::ReferenceGeometry;
 use crate::units::RAD_PER_DEG;
 
 /// Control settings: surfaces in radians (S&L sign convention: positive elevator is trailing
@@ -79,37 +81,6 @@ pub struct AeroCoefficients {
     pub out_of_data: bool,
 }
 
-/// Reference geometry, SI.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Geometry {
-    /// Wing reference area S, m².
-    pub area: f64,
-    /// Wing span b, m.
-    pub span: f64,
-    /// Mean aerodynamic chord c̄, m.
-    pub chord: f64,
-    /// Moment reference point of the aerodynamic data, fraction of c̄.
-    pub xcg_ref: f64,
-}
-
-/// Mass, inertia and engine angular momentum, SI. Body axes x forward, z down; `ixz` is the
-/// product of inertia in the S&L sign convention (inertia tensor off-diagonal = −Ixz).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct MassProperties {
-    /// Mass, kg.
-    pub mass: f64,
-    /// Roll inertia, kg m².
-    pub ixx: f64,
-    /// Pitch inertia, kg m².
-    pub iyy: f64,
-    /// Yaw inertia, kg m².
-    pub izz: f64,
-    /// Product of inertia Ixz, kg m².
-    pub ixz: f64,
-    /// Engine angular momentum along body x, kg m²/s.
-    pub engine_momentum: f64,
-}
-
 /// The nine inertia combinations c1…c9 of Stevens & Lewis eq. (1.7-19)/(2.5-19) in SI
 /// (Γ = Ixx Izz − Ixz²): c1 = ((Iyy − Izz) Izz − Ixz²)/Γ, c2 = (Ixx − Iyy + Izz) Ixz/Γ,
 /// c3 = Izz/Γ, c4 = Ixz/Γ, c5 = (Izz − Ixx)/Iyy, c6 = Ixz/Iyy, c7 = 1/Iyy,
@@ -118,7 +89,7 @@ pub struct MassProperties {
 pub struct InertiaConstants(pub [f64; 9]);
 
 impl InertiaConstants {
-    /// Exact constants from the inertias.
+    /// Exact constants from the inertias (body axes).
     pub fn from_inertia(m: &MassProperties) -> Self {
         let (ixx, iyy, izz, ixz) = (m.ixx, m.iyy, m.izz, m.ixz);
         let g = ixx * izz - ixz * ixz;
@@ -209,6 +180,10 @@ pub struct AeroTables {
     pub aileron_norm: f64,
     /// Rudder normalisation, deg.
     pub rudder_norm: f64,
+    /// Moment reference point of the tables (the centre of gravity the moments CM, CL, CN
+    /// are given about), fraction of c̄; [`Aircraft::coefficients`] transfers them to
+    /// [`Aircraft::xcg`].
+    pub xcg_ref: f64,
     /// True when every α-indexed table has the same α breakpoints (then α is located once
     /// per evaluation). Set by [`AeroTables::with_shared_alpha`].
     pub shared_alpha: bool,
@@ -235,10 +210,13 @@ pub struct Aircraft {
     pub name: String,
     /// Data source (provenance), from the model file.
     pub source: String,
-    /// Reference geometry.
-    pub geometry: Geometry,
-    /// Mass properties.
+    /// Reference geometry (S, b, c̄) of the coefficients.
+    pub geometry: ReferenceGeometry,
+    /// Mass and inertias, body axes.
     pub mass: MassProperties,
+    /// Engine angular momentum along body x, kg m²/s (the gyroscopic term of S&L eq.
+    /// (2.5-19); 0 when the model file gives none).
+    pub engine_momentum: f64,
     /// Inertia combinations used by the rotational equations (exact unless the model file
     /// gives rounded ones, as the S&L code does).
     pub inertia_constants: InertiaConstants,
@@ -369,7 +347,7 @@ impl Aircraft {
         } else if s.p != 0.0 || s.q != 0.0 || s.r != 0.0 {
             out = true;
         }
-        let dx = self.geometry.xcg_ref - self.xcg;
+        let dx = self.aero.xcg_ref - self.xcg;
         cm += cz * dx;
         cn -= cy * dx * self.geometry.chord / self.geometry.span;
         AeroCoefficients {
