@@ -31,12 +31,9 @@ fn grid_nodes_are_sampled_exactly() {
         let m = JsbsimModel::load(&path).unwrap();
         let opt = AdapterOptions::defaults(&m);
         let ac = to_aircraft(&m, &opt).unwrap();
-        // `Aircraft::from_file` on a .xml file (what every `--model` option calls) is this
+        // `load::aircraft` on a .xml file (what every `--model` option calls) is this
         // same adapter with its defaults.
-        assert!(
-            aerostab::model::Aircraft::from_file(&path).unwrap() == ac,
-            "{name}"
-        );
+        assert!(aerostab::load::aircraft(&path).unwrap() == ac, "{name}");
         let k_el = m.aero.input_index("fcs/elevator-pos-rad").unwrap().0;
         for a_deg in [-4.0, 0.0, 3.0, 8.0] {
             for e_deg in [-10.0, 0.0, 5.0] {

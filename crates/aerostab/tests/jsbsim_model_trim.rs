@@ -1,5 +1,5 @@
 //! Review item 1 (P0): `aerostab trim --model 737.xml` — the path every `--model X.xml`
-//! command takes, `Aircraft::from_file_at_mach` with the Mach of the flight condition — must
+//! command takes, `load::aircraft_at_mach` with the Mach of the flight condition — must
 //! give the same level trim as the direct trim of the JSBSim model
 //! (`aerostab::jsbsim::trim::trim_level`, thrust pitching moment off, since the sampled model
 //! has its thrust along body x through the CG), at three conditions: 136 m/s / 3000 m (where a
@@ -33,7 +33,7 @@ fn model_xml_trims_match_direct_trim() {
         let direct = aerostab::jsbsim::trim::trim_level(&m, &spec).unwrap();
         let mach = aerostab::atmosphere::isa(h).unwrap().mach_from_speed(v);
         assert!((mach - spec.mach).abs() < 1e-9);
-        let ac = Aircraft::from_file_at_mach(&path, Some(mach)).unwrap();
+        let ac = aerostab::load::aircraft_at_mach(&path, Some(mach)).unwrap();
         assert!(aerostab::jsbsim::adapter::is_sampled(&ac));
         let out = aerostab::trim::trim_level(
             &ac,
@@ -70,10 +70,10 @@ fn model_xml_trims_match_direct_trim() {
 fn sampling_mach_is_used() {
     let Some(dir) = aircraft_dir() else { return };
     let path = dir.join("737/737.xml");
-    let lo = Aircraft::from_file_at_mach(&path, Some(0.4)).unwrap();
-    let hi = Aircraft::from_file_at_mach(&path, Some(0.95)).unwrap();
+    let lo = aerostab::load::aircraft_at_mach(&path, Some(0.4)).unwrap();
+    let hi = aerostab::load::aircraft_at_mach(&path, Some(0.95)).unwrap();
     assert!(hi.name.contains("Mach 0.950"), "{}", hi.name);
-    assert!(Aircraft::from_file(&path).unwrap() == lo);
+    assert!(aerostab::load::aircraft(&path).unwrap() == lo);
     let s = aerostab::model::AeroState {
         alpha: 2f64.to_radians(),
         speed: 200.0,
@@ -81,7 +81,7 @@ fn sampling_mach_is_used() {
     };
     let (a, b) = (lo.coefficients(&s).cx, hi.coefficients(&s).cx);
     assert!((a - b).abs() > 5e-3, "CX at Mach 0.4 {a}, at 0.95 {b}");
-    assert!(Aircraft::from_file_at_mach(&path, Some(f64::NAN)).is_err());
+    assert!(aerostab::load::aircraft_at_mach(&path, Some(f64::NAN)).is_err());
 }
 
 /// Review item 11 / brief item 4: the model file `import-jsbsim` writes
@@ -92,7 +92,7 @@ fn sampling_mach_is_used() {
 fn imported_model_file_loads_and_trims() {
     let Some(dir) = aircraft_dir() else { return };
     let path = dir.join("737/737.xml");
-    let ac = Aircraft::from_file_at_mach(&path, Some(0.548)).unwrap();
+    let ac = aerostab::load::aircraft_at_mach(&path, Some(0.548)).unwrap();
     let out = std::env::temp_dir().join(format!("aerostab_jsbsim_import_{}", std::process::id()));
     let (files, _) = aerostab::jsbsim::export::write_model(&ac, &out, "737", "test").unwrap();
     let back = Aircraft::from_file(&files[0]);

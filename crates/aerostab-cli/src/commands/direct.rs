@@ -20,7 +20,7 @@ use std::path::PathBuf;
 /// (steady-sideslip trims of JSBSim files still use the sampled tables).
 pub fn direct_path(args: &TrimArgs) -> Option<PathBuf> {
     let p = args.model.model.as_ref()?;
-    (aerostab::model::Aircraft::is_jsbsim_file(p) && !args.sideslip).then(|| p.clone())
+    (aerostab::load::is_jsbsim_file(p) && !args.sideslip).then(|| p.clone())
 }
 
 fn load(args: &TrimArgs, path: &PathBuf) -> Result<JsbsimAircraft, Box<dyn std::error::Error>> {

@@ -225,7 +225,7 @@ pub fn run(args: &Args) -> CmdResult {
         (model, name) if model.is_some() || name == "f16" => {
             let mut ac = match model {
                 Some(path) => {
-                    let ac = aerostab::model::Aircraft::from_file(path)?;
+                    let ac = aerostab::load::aircraft(path)?;
                     if aerostab::jsbsim::adapter::is_sampled(&ac) {
                         // The speed varies over the grid: the data stay frozen at one Mach.
                         eprintln!(

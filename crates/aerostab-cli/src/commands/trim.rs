@@ -62,7 +62,7 @@ impl ModelArgs {
     /// printed on stderr.
     pub fn load_at_mach(&self, mach: Option<f64>) -> Result<Aircraft, Box<dyn std::error::Error>> {
         if let Some(p) = &self.model {
-            let ac = Aircraft::from_file_at_mach(p, mach)?;
+            let ac = aerostab::load::aircraft_at_mach(p, mach)?;
             if aerostab::jsbsim::adapter::is_sampled(&ac) {
                 eprintln!(
                     "{}",

@@ -126,7 +126,7 @@ fn key_range(model: &JsbsimModel, vars: &[Var]) -> Option<(f64, f64)> {
 }
 
 /// Reads the JSBSim file `path` and samples it into an [`Aircraft`] with
-/// [`AdapterOptions::defaults`] (used by [`Aircraft::from_file`] for `.xml` files).
+/// [`AdapterOptions::defaults`] (used by [`crate::load::aircraft`] for `.xml` files).
 pub fn aircraft_from_xml(path: &Path) -> Result<Aircraft> {
     let m = JsbsimModel::load(path)?;
     let opt = AdapterOptions::defaults(&m);

@@ -8,7 +8,7 @@
 //! data); everything crossing this module's API is SI and radians.
 //!
 //! * [`Aircraft`] — the model, [`Aircraft::f16`] the embedded F-16, [`Aircraft::from_file`]
-//!   a user model.
+//!   a user model ([`crate::load::aircraft`] also reads JSBSim XML).
 //! * [`Aircraft::coefficients`] — body-axis force and moment coefficients at an [`AeroState`].
 
 pub mod air;
@@ -244,42 +244,24 @@ impl Aircraft {
         f16::stevens_lewis()
     }
 
-    /// Reads a model file (TOML with CSV tables beside it), see [`file`]; a `.xml` file is
-    /// read as a JSBSim model and sampled by [`crate::jsbsim::adapter::aircraft_from_xml`].
+    /// Reads a model file (TOML with CSV tables beside it), see [`file`]. A JSBSim `.xml` file
+    /// is refused with an error pointing to [`crate::load::aircraft`], which reads every kind
+    /// of model file (this module does not depend on [`crate::jsbsim`], which builds an
+    /// [`Aircraft`]).
     pub fn from_file(path: impl AsRef<std::path::Path>) -> crate::Result<Aircraft> {
         let path = path.as_ref();
-        // JSBSim XML: sampled onto this build-up by the jsbsim adapter (docs/jsbsim.md).
         if path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
         {
-            return crate::jsbsim::adapter::aircraft_from_xml(path);
+            return Err(crate::Error::input(
+                path,
+                None,
+                "file",
+                "a JSBSim XML model: read it with aerostab::load::aircraft (the --model option does)",
+            ));
         }
         file::from_path(path)
-    }
-
-    /// As [`Aircraft::from_file`], but a JSBSim `.xml` file is sampled with its Mach-dependent
-    /// data frozen at `mach` (the flight condition's Mach, from speed and altitude) when
-    /// given, see [`crate::jsbsim::adapter::aircraft_from_xml_at_mach`]; other files ignore it.
-    pub fn from_file_at_mach(
-        path: impl AsRef<std::path::Path>,
-        mach: Option<f64>,
-    ) -> crate::Result<Aircraft> {
-        let path = path.as_ref();
-        match mach {
-            Some(m) if Self::is_jsbsim_file(path) => {
-                crate::jsbsim::adapter::aircraft_from_xml_at_mach(path, m)
-            }
-            _ => Self::from_file(path),
-        }
-    }
-
-    /// True when `path` names a JSBSim XML file (extension `.xml`), which
-    /// [`Aircraft::from_file`] samples through the jsbsim adapter.
-    pub fn is_jsbsim_file(path: impl AsRef<std::path::Path>) -> bool {
-        path.as_ref()
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
     }
 
     /// Weight m·g, N.
