@@ -131,7 +131,7 @@ fn hawker_derivatives_at_paper_case() {
     );
 }
 
-/// End to end: geometry → derivative table (`geometry::derivative_table`) → the weight-functions
+/// End to end: geometry → derivative table (`DerivativeTable::from_geometry`) → the weight-functions
 /// sweep (`wfm::sweep::run_table`) over paper 001's flight cases (Mach 0.4 and 0.5; 3, 5, 8 and
 /// 10 km; alpha −5…20°, here every 5°). Checks that every case yields a model, finite
 /// eigenvalues and a W verdict for both motions, and prints the eigenvalue verdicts for the
@@ -145,7 +145,14 @@ fn hawker_through_weight_functions_sweep() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../aircraft/hawker800xp.toml");
     let g = geometry::read(&path).unwrap();
     let alphas: Vec<f64> = (-1..=4).map(|k| (5.0 * k as f64).to_radians()).collect();
-    let table = geometry::derivative_table(&g, &[0.4, 0.5], 3000.0, &alphas, Method::Vlm).unwrap();
+    let table = aerostab::wfm::table::DerivativeTable::from_geometry(
+        &g,
+        &[0.4, 0.5],
+        3000.0,
+        &alphas,
+        Method::Vlm,
+    )
+    .unwrap();
     let spec = SweepSpec {
         machs: vec![0.4, 0.5],
         altitudes: vec![3000.0, 5000.0, 8000.0, 10000.0],

@@ -67,12 +67,13 @@ pub fn run(args: &Args) -> CmdResult {
 }
 
 /// The linear model of a geometry at the requested case: derivatives estimated by the chosen
-/// method (geometry::derivative_table), ISA at the altitude, speed from the Mach; α given, or
+/// method (wfm::table::DerivativeTable::from_geometry), ISA at the altitude, speed from the Mach; α given, or
 /// the level-flight α where the estimated CL equals W/(q̄S), linearly interpolated between the
 /// 0.5° samples of −5…20° (an error if no such α lies in that range).
 fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::error::Error>> {
     use aerostab::geometry::{self, Method};
     use aerostab::wfm::case::{linear_model_from_sample, FlightCase};
+    use aerostab::wfm::table::DerivativeTable;
     let method = match args.method.as_str() {
         "vlm" => Method::Vlm,
         "datcom" => Method::Datcom,
@@ -92,7 +93,7 @@ fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::
             let alphas: Vec<f64> = (0..=50)
                 .map(|i| (-5.0 + 0.5 * i as f64).to_radians())
                 .collect();
-            let table = geometry::derivative_table(&geom, &[mach], altitude, &alphas, method)?;
+            let table = DerivativeTable::from_geometry(&geom, &[mach], altitude, &alphas, method)?;
             let atm = aerostab::atmosphere::isa(altitude)?;
             let qbar = atm.dynamic_pressure(atm.speed_from_mach(mach));
             let cl_level = table.mass.mass * aerostab::units::G0 / (qbar * table.reference.area);
@@ -124,7 +125,7 @@ fn geometry_model(args: &Args, path: &Path) -> Result<LinearModel, Box<dyn std::
             a
         }
     };
-    let table = geometry::derivative_table(&geom, &[mach], altitude, &[alpha], method)?;
+    let table = DerivativeTable::from_geometry(&geom, &[mach], altitude, &[alpha], method)?;
     let sample = table.at(mach, alpha)?;
     let case = FlightCase {
         mach,

@@ -50,19 +50,22 @@ pub struct FlightCase {
     pub altitude: f64,
 }
 
-/// Derivatives at one (Mach, alpha): the shape the weight-functions and modes code consume.
-/// Keys of `nondimensional`: [`KEYS`] (per radian; rates w.r.t. p b/2V, q c̄/2V, r b/2V,
-/// α̇ c̄/2V; stability axes). `controls`: control name → {CL, CD, CY, Cl, Cm, Cn} per radian,
-/// signs as the linear model file ([`control_output_sign`]).
+/// Derivatives at one (Mach, alpha): what the estimates give and the weight-functions and
+/// modes code consume (one tabulated point of [`crate::wfm::table::DerivativeTable`], which
+/// uses this type). Keys of `nondimensional`: [`KEYS`], named as in the linear model file
+/// ([`crate::linear::nondimensional::NONDIMENSIONAL_KEYS`]; per radian; rates w.r.t. p b/2V,
+/// q c̄/2V, r b/2V, α̇ c̄/2V; stability axes). `controls`: control name → {CL, CD, CY, Cl, Cm,
+/// Cn} per radian ([`crate::linear::nondimensional::NONDIMENSIONAL_CONTROL_KEYS`]), signs as
+/// the linear model file ([`control_output_sign`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DerivativeSample {
     /// Mach number.
     pub mach: f64,
     /// Angle of attack, rad.
     pub alpha: f64,
-    /// Nondimensional derivatives by key.
+    /// Nondimensional coefficients and derivatives by key.
     pub nondimensional: BTreeMap<String, f64>,
-    /// Control derivatives by control name.
+    /// Control derivatives per radian by control name (`elevator` / `aileron` / `rudder` / …).
     pub controls: BTreeMap<String, BTreeMap<String, f64>>,
 }
 
@@ -344,70 +347,6 @@ pub fn samples(
         .into_iter()
         .map(|e| e.sample)
         .collect())
-}
-
-/// The geometry estimate as a weight-functions derivative table
-/// ([`crate::wfm::table::DerivativeTable`], stability axes), for `aerostab wfm --geometry` and
-/// `aerostab modes --geometry`: derivatives of `method` at every Mach in `machs` × alpha (rad)
-/// in `alphas`, at `altitude` (m; Reynolds number of the drag estimate). A single Mach gives a
-/// Mach-independent table. Needs the geometry's mass properties (TOML `[mass]` or AVL `.mass`).
-/// Only the controls `elevator`, `aileron`, `rudder` are kept.
-pub fn derivative_table(
-    geom: &Geometry,
-    machs: &[f64],
-    altitude: f64,
-    alphas: &[f64],
-    method: Method,
-) -> Result<crate::wfm::table::DerivativeTable> {
-    use crate::linear::nondimensional::CONTROL_NAMES;
-    let m = geom.mass.ok_or_else(|| {
-        Error::input(
-            &geom.source,
-            None,
-            "mass",
-            "the geometry has no mass properties ([mass] table, or an AVL .mass file beside the .avl)",
-        )
-    })?;
-    if machs.is_empty() || alphas.is_empty() {
-        return Err(Error::invalid(
-            "derivative table",
-            "needs at least one Mach and one alpha",
-        ));
-    }
-    let cases: Vec<FlightCase> = machs
-        .iter()
-        .map(|&mach| FlightCase { mach, altitude })
-        .collect();
-    let samples = samples(geom, &cases, alphas, method)?
-        .into_iter()
-        .map(|s| crate::wfm::table::DerivativeSample {
-            mach: s.mach,
-            alpha: s.alpha,
-            nondimensional: s.nondimensional,
-            controls: s
-                .controls
-                .into_iter()
-                .filter(|(k, _)| CONTROL_NAMES.contains(&k.as_str()))
-                .collect(),
-        })
-        .collect();
-    let r = &geom.reference;
-    let table = crate::wfm::table::DerivativeTable {
-        name: format!("{} ({} estimate)", geom.name, method.name()),
-        reference: crate::linear::Reference {
-            area: r.area,
-            span: r.span,
-            chord: r.chord,
-        },
-        mass: m,
-        axes: crate::linear::Axes::Stability,
-        samples,
-        mach_independent: machs.len() == 1,
-        default_condition: Some((Some(altitude), Some(machs[0]))),
-        source: geom.source.clone(),
-    };
-    table.validate()?;
-    Ok(table)
 }
 
 #[cfg(test)]

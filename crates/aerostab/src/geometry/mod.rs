@@ -30,9 +30,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 pub use airfoil::Camber;
-pub use estimate::{
-    derivative_table, estimate, samples, DerivativeSample, Estimate, FlightCase, Method,
-};
+pub use estimate::{estimate, samples, DerivativeSample, Estimate, FlightCase, Method};
 
 /// Largest accepted chordwise or spanwise panel count of one surface (or one section
 /// interval): `n_chord`, `n_span` must be 1…200.

@@ -20,20 +20,10 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-/// One tabulated point: Mach, α (rad) and the derivatives there.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DerivativeSample {
-    /// Mach number.
-    pub mach: f64,
-    /// Angle of attack, rad.
-    pub alpha: f64,
-    /// Nondimensional coefficients and derivatives by key, named as in the linear model file
-    /// ([`NONDIMENSIONAL_KEYS`]).
-    pub nondimensional: BTreeMap<String, f64>,
-    /// Control derivatives per radian: `elevator` / `aileron` / `rudder` → {CL, CD, Cm, CY,
-    /// Cl, Cn} ([`NONDIMENSIONAL_CONTROL_KEYS`]).
-    pub controls: BTreeMap<String, BTreeMap<String, f64>>,
-}
+/// One tabulated point: Mach, α (rad) and the derivatives there, keys as in the linear model
+/// file ([`NONDIMENSIONAL_KEYS`], [`NONDIMENSIONAL_CONTROL_KEYS`]). Defined with the geometry
+/// estimates that produce it (the lower module), so `geometry` does not depend on `wfm`.
+pub use crate::geometry::DerivativeSample;
 
 /// A derivative table in memory.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -419,6 +409,66 @@ impl DerivativeTable {
             samples,
             mach_independent: false,
             default_condition: None,
+            source: geom.source.clone(),
+        };
+        table.validate()?;
+        Ok(table)
+    }
+
+    /// The geometry estimate as a derivative table (stability axes; was
+    /// `geometry::derivative_table`), for `aerostab wfm --geometry` and
+    /// `aerostab modes --geometry`: derivatives of `method` ([`crate::geometry::samples`]) at
+    /// every Mach in `machs` × alpha (rad) in `alphas`, at `altitude` (m; Reynolds number of the
+    /// drag estimate). A single Mach gives a Mach-independent table. Needs the geometry's mass
+    /// properties (TOML `[mass]` or AVL `.mass`). Only the controls `elevator`, `aileron`,
+    /// `rudder` are kept.
+    pub fn from_geometry(
+        geom: &crate::geometry::Geometry,
+        machs: &[f64],
+        altitude: f64,
+        alphas: &[f64],
+        method: crate::geometry::Method,
+    ) -> Result<DerivativeTable> {
+        use crate::geometry::FlightCase;
+        let m = geom.mass.ok_or_else(|| {
+            Error::input(
+                &geom.source,
+                None,
+                "mass",
+                "the geometry has no mass properties ([mass] table, or an AVL .mass file beside the .avl)",
+            )
+        })?;
+        if machs.is_empty() || alphas.is_empty() {
+            return Err(Error::invalid(
+                "derivative table",
+                "needs at least one Mach and one alpha",
+            ));
+        }
+        let cases: Vec<FlightCase> = machs
+            .iter()
+            .map(|&mach| FlightCase { mach, altitude })
+            .collect();
+        let samples = crate::geometry::samples(geom, &cases, alphas, method)?
+            .into_iter()
+            .map(|s| DerivativeSample {
+                mach: s.mach,
+                alpha: s.alpha,
+                nondimensional: s.nondimensional,
+                controls: s
+                    .controls
+                    .into_iter()
+                    .filter(|(k, _)| CONTROL_NAMES.contains(&k.as_str()))
+                    .collect(),
+            })
+            .collect();
+        let table = DerivativeTable {
+            name: format!("{} ({} estimate)", geom.name, method.name()),
+            reference: geom.reference,
+            mass: m,
+            axes: Axes::Stability,
+            samples,
+            mach_independent: machs.len() == 1,
+            default_condition: Some((Some(altitude), Some(machs[0]))),
             source: geom.source.clone(),
         };
         table.validate()?;
