@@ -6,7 +6,7 @@
 //! | stage | modules |
 //! |---|---|
 //! | environment | [`atmosphere`] (ISA 1976), [`units`] |
-//! | core types | [`mass`] ([`MassProperties`]), [`reference`] ([`ReferenceGeometry`]), [`flight_model`] (the one model interface), [`load`] (model files of every kind) |
+//! | core types | [`mass`] ([`MassProperties`]), [`reference`](mod@reference) ([`ReferenceGeometry`]), [`flight_model`] (the one model interface), [`load`] (model files of every kind) |
 //! | aircraft models | [`linear`] (stability-derivative models), [`model`] (nonlinear tables, F-16), [`geometry`] (derivatives from geometry), [`jsbsim`] (JSBSim XML) |
 //! | equations of motion | [`eom`] |
 //! | trim | [`trim`] |

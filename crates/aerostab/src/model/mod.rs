@@ -244,7 +244,7 @@ impl Aircraft {
         f16::stevens_lewis()
     }
 
-    /// Reads a model file (TOML with CSV tables beside it), see [`file`]. A JSBSim `.xml` file
+    /// Reads a model file (TOML with CSV tables beside it), see [`file`](mod@file). A JSBSim `.xml` file
     /// is refused with an error pointing to [`crate::load::aircraft`], which reads every kind
     /// of model file (this module does not depend on [`crate::jsbsim`], which builds an
     /// [`Aircraft`]).
