@@ -41,3 +41,24 @@ pub fn aircraft_at_mach(path: impl AsRef<Path>, mach: Option<f64>) -> Result<Air
         _ => aircraft(path),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dispatch_by_extension() {
+        assert!(is_jsbsim_file("a/b/737.XML") && is_jsbsim_file("x.xml"));
+        assert!(!is_jsbsim_file("f16.toml") && !is_jsbsim_file("xml"));
+        // The model reader refuses XML and names the loader that reads it.
+        let e = Aircraft::from_file("missing.xml").unwrap_err().to_string();
+        assert!(
+            e.contains("missing.xml") && e.contains("load::aircraft"),
+            "{e}"
+        );
+        // A missing XML file through the loader is the JSBSim reader's I/O error, not the
+        // refusal.
+        let e = aircraft("missing.xml").unwrap_err().to_string();
+        assert!(!e.contains("load::aircraft"), "{e}");
+    }
+}

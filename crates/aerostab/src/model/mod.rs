@@ -244,10 +244,10 @@ impl Aircraft {
         f16::stevens_lewis()
     }
 
-    /// Reads a model file (TOML with CSV tables beside it), see [`file`](mod@file). A JSBSim `.xml` file
-    /// is refused with an error pointing to [`crate::load::aircraft`], which reads every kind
-    /// of model file (this module does not depend on [`crate::jsbsim`], which builds an
-    /// [`Aircraft`]).
+    /// Reads a model file (TOML with CSV tables beside it), see [`file`](mod@file). A JSBSim
+    /// `.xml` file is refused with an error pointing to [`crate::load::aircraft`], which reads
+    /// every kind of model file (this module does not depend on [`crate::jsbsim`], which builds
+    /// an [`Aircraft`]).
     pub fn from_file(path: impl AsRef<std::path::Path>) -> crate::Result<Aircraft> {
         let path = path.as_ref();
         if path
