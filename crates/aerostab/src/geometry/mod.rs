@@ -127,11 +127,11 @@ pub struct Fuselage {
     pub line: Option<usize>,
 }
 
-/// Mass properties of a geometry (SI, body axes about the centre of gravity): the linear
-/// library's one [`crate::MassProperties`], so a geometry's mass goes to the linear models
+/// Mass properties of a geometry (SI, body axes about the centre of gravity): the library's
+/// one [`crate::MassProperties`], so a geometry's mass goes to the linear models
 /// unchanged.
 pub use crate::mass::MassProperties;
-/// Reference geometry of a geometry (S, b, c̄; SI): the library's one
+/// The reference quantities S, b, c̄ of a [`Geometry`] (SI): the library's one
 /// [`crate::ReferenceGeometry`].
 pub use crate::reference::ReferenceGeometry;
 

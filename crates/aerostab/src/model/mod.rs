@@ -180,9 +180,9 @@ pub struct AeroTables {
     pub aileron_norm: f64,
     /// Rudder normalisation, deg.
     pub rudder_norm: f64,
-    /// Moment reference point of the tables (the centre of gravity the moments CM, CL, CN
-    /// are given about), fraction of c̄; [`Aircraft::coefficients`] transfers them to
-    /// [`Aircraft::xcg`].
+    /// Moment reference point of the tables (the c.g. position the CM and CN data are given
+    /// about), fraction of c̄; [`Aircraft::coefficients`] transfers the moments to
+    /// [`Aircraft::xcg`] (the CZ and CY terms of the build-up above).
     pub xcg_ref: f64,
     /// True when every α-indexed table has the same α breakpoints (then α is located once
     /// per evaluation). Set by [`AeroTables::with_shared_alpha`].
