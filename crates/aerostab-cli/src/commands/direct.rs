@@ -37,7 +37,7 @@ pub fn direct_path(args: &TrimArgs) -> Option<Direct> {
         return Some(Direct::Geometry(g.clone()));
     }
     let p = args.model.model.as_ref()?;
-    aerostab::model::Aircraft::is_jsbsim_file(p).then(|| Direct::Jsbsim(p.clone()))
+    aerostab::load::is_jsbsim_file(p).then(|| Direct::Jsbsim(p.clone()))
 }
 
 fn check_flags(args: &TrimArgs) -> Result<(), Box<dyn std::error::Error>> {

@@ -263,7 +263,7 @@ pub fn run(args: &Args) -> CmdResult {
             run_flight_model(args, &grid, model, path, "stability derivatives estimated from the geometry, flown as linear aerodynamics about the reference condition", altitude, options, sweep)?
         }
         (Some(path), _)
-            if aerostab::model::Aircraft::is_jsbsim_file(path) && controls == Controls::Trimmed =>
+            if aerostab::load::is_jsbsim_file(path) && controls == Controls::Trimmed =>
         {
             if weight.is_some() || args.xcg.is_some() {
                 return Err(format!(
@@ -280,7 +280,7 @@ pub fn run(args: &Args) -> CmdResult {
         (model, name) if model.is_some() || name == "f16" => {
             let mut ac = match model {
                 Some(path) => {
-                    let ac = aerostab::model::Aircraft::from_file(path)?;
+                    let ac = aerostab::load::aircraft(path)?;
                     if aerostab::jsbsim::adapter::is_sampled(&ac) {
                         // The speed varies over the grid: the data stay frozen at one Mach.
                         eprintln!(

@@ -74,7 +74,7 @@ impl ModelArgs {
             return Err("--geometry is flown by `trim` and `linearize` (speed-given trims); for this command use `modes --geometry` or `wfm --geometry`".into());
         }
         if let Some(p) = &self.model {
-            let ac = Aircraft::from_file_at_mach(p, mach)?;
+            let ac = aerostab::load::aircraft_at_mach(p, mach)?;
             if aerostab::jsbsim::adapter::is_sampled(&ac) {
                 eprintln!(
                     "{}",

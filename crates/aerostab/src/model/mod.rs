@@ -8,7 +8,7 @@
 //! data); everything crossing this module's API is SI and radians.
 //!
 //! * [`Aircraft`] — the model, [`Aircraft::f16`] the embedded F-16, [`Aircraft::from_file`]
-//!   a user model.
+//!   a user model ([`crate::load::aircraft`] also reads JSBSim XML).
 //! * [`Aircraft::coefficients`] — body-axis force and moment coefficients at an [`AeroState`].
 
 pub mod air;
@@ -24,6 +24,8 @@ pub use engine::Engine;
 pub use flight::TabulatedModel;
 use table::{Table1, Table2};
 
+use crate::mass::MassProperties;
+use crate::reference::ReferenceGeometry;
 use crate::units::RAD_PER_DEG;
 
 /// Control settings: surfaces in radians (S&L sign convention: positive elevator is trailing
@@ -79,37 +81,6 @@ pub struct AeroCoefficients {
     pub out_of_data: bool,
 }
 
-/// Reference geometry, SI.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct Geometry {
-    /// Wing reference area S, m².
-    pub area: f64,
-    /// Wing span b, m.
-    pub span: f64,
-    /// Mean aerodynamic chord c̄, m.
-    pub chord: f64,
-    /// Moment reference point of the aerodynamic data, fraction of c̄.
-    pub xcg_ref: f64,
-}
-
-/// Mass, inertia and engine angular momentum, SI. Body axes x forward, z down; `ixz` is the
-/// product of inertia in the S&L sign convention (inertia tensor off-diagonal = −Ixz).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct MassProperties {
-    /// Mass, kg.
-    pub mass: f64,
-    /// Roll inertia, kg m².
-    pub ixx: f64,
-    /// Pitch inertia, kg m².
-    pub iyy: f64,
-    /// Yaw inertia, kg m².
-    pub izz: f64,
-    /// Product of inertia Ixz, kg m².
-    pub ixz: f64,
-    /// Engine angular momentum along body x, kg m²/s.
-    pub engine_momentum: f64,
-}
-
 /// The nine inertia combinations c1…c9 of Stevens & Lewis eq. (1.7-19)/(2.5-19) in SI
 /// (Γ = Ixx Izz − Ixz²): c1 = ((Iyy − Izz) Izz − Ixz²)/Γ, c2 = (Ixx − Iyy + Izz) Ixz/Γ,
 /// c3 = Izz/Γ, c4 = Ixz/Γ, c5 = (Izz − Ixx)/Iyy, c6 = Ixz/Iyy, c7 = 1/Iyy,
@@ -118,7 +89,7 @@ pub struct MassProperties {
 pub struct InertiaConstants(pub [f64; 9]);
 
 impl InertiaConstants {
-    /// Exact constants from the inertias.
+    /// Exact constants from the inertias (body axes).
     pub fn from_inertia(m: &MassProperties) -> Self {
         let (ixx, iyy, izz, ixz) = (m.ixx, m.iyy, m.izz, m.ixz);
         let g = ixx * izz - ixz * ixz;
@@ -209,6 +180,10 @@ pub struct AeroTables {
     pub aileron_norm: f64,
     /// Rudder normalisation, deg.
     pub rudder_norm: f64,
+    /// Moment reference point of the tables (the c.g. position the CM and CN data are given
+    /// about), fraction of c̄; [`Aircraft::coefficients`] transfers the moments to
+    /// [`Aircraft::xcg`] (the CZ and CY terms of the build-up above).
+    pub xcg_ref: f64,
     /// True when every α-indexed table has the same α breakpoints (then α is located once
     /// per evaluation). Set by [`AeroTables::with_shared_alpha`].
     pub shared_alpha: bool,
@@ -235,10 +210,13 @@ pub struct Aircraft {
     pub name: String,
     /// Data source (provenance), from the model file.
     pub source: String,
-    /// Reference geometry.
-    pub geometry: Geometry,
-    /// Mass properties.
+    /// Reference geometry (S, b, c̄) of the coefficients.
+    pub geometry: ReferenceGeometry,
+    /// Mass and inertias, body axes.
     pub mass: MassProperties,
+    /// Engine angular momentum along body x, kg m²/s (the gyroscopic term of S&L eq.
+    /// (2.5-19); 0 when the model file gives none).
+    pub engine_momentum: f64,
     /// Inertia combinations used by the rotational equations (exact unless the model file
     /// gives rounded ones, as the S&L code does).
     pub inertia_constants: InertiaConstants,
@@ -266,42 +244,24 @@ impl Aircraft {
         f16::stevens_lewis()
     }
 
-    /// Reads a model file (TOML with CSV tables beside it), see [`file`]; a `.xml` file is
-    /// read as a JSBSim model and sampled by [`crate::jsbsim::adapter::aircraft_from_xml`].
+    /// Reads a model file (TOML with CSV tables beside it), see [`file`](mod@file). A JSBSim
+    /// `.xml` file is refused with an error pointing to [`crate::load::aircraft`], which reads
+    /// every kind of model file (this module does not depend on [`crate::jsbsim`], which builds
+    /// an [`Aircraft`]).
     pub fn from_file(path: impl AsRef<std::path::Path>) -> crate::Result<Aircraft> {
         let path = path.as_ref();
-        // JSBSim XML: sampled onto this build-up by the jsbsim adapter (docs/jsbsim.md).
         if path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
         {
-            return crate::jsbsim::adapter::aircraft_from_xml(path);
+            return Err(crate::Error::input(
+                path,
+                None,
+                "file",
+                "a JSBSim XML model: read it with aerostab::load::aircraft (the --model option does)",
+            ));
         }
         file::from_path(path)
-    }
-
-    /// As [`Aircraft::from_file`], but a JSBSim `.xml` file is sampled with its Mach-dependent
-    /// data frozen at `mach` (the flight condition's Mach, from speed and altitude) when
-    /// given, see [`crate::jsbsim::adapter::aircraft_from_xml_at_mach`]; other files ignore it.
-    pub fn from_file_at_mach(
-        path: impl AsRef<std::path::Path>,
-        mach: Option<f64>,
-    ) -> crate::Result<Aircraft> {
-        let path = path.as_ref();
-        match mach {
-            Some(m) if Self::is_jsbsim_file(path) => {
-                crate::jsbsim::adapter::aircraft_from_xml_at_mach(path, m)
-            }
-            _ => Self::from_file(path),
-        }
-    }
-
-    /// True when `path` names a JSBSim XML file (extension `.xml`), which
-    /// [`Aircraft::from_file`] samples through the jsbsim adapter.
-    pub fn is_jsbsim_file(path: impl AsRef<std::path::Path>) -> bool {
-        path.as_ref()
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
     }
 
     /// Weight m·g, N.
@@ -369,7 +329,7 @@ impl Aircraft {
         } else if s.p != 0.0 || s.q != 0.0 || s.r != 0.0 {
             out = true;
         }
-        let dx = self.geometry.xcg_ref - self.xcg;
+        let dx = self.aero.xcg_ref - self.xcg;
         cm += cz * dx;
         cn -= cy * dx * self.geometry.chord / self.geometry.span;
         AeroCoefficients {

@@ -1,14 +1,15 @@
 //! The linear model of a geometry at a flight condition: derivatives estimated from the
-//! geometry ([`crate::geometry::derivative_table`]) at Mach M, ISA altitude h and either a given
+//! geometry ([`DerivativeTable::from_geometry`]) at Mach M, ISA altitude h and either a given
 //! α or the **level-flight α**, where the estimated CL equals W/(q̄S) — found on 0.5° samples of
 //! α = −5…20° and interpolated linearly between the two samples that bracket it (an error when
 //! no sample pair brackets it). Used by `aerostab modes --geometry` and, through
 //! [`crate::linear::DerivativeModel`], by the trims and linearisations of a geometry.
 
 use crate::error::{Error, Result};
-use crate::geometry::{self, Geometry, Method};
+use crate::geometry::{Geometry, Method};
 use crate::linear::LinearModel;
 use crate::wfm::case::{linear_model_from_sample, FlightCase};
+use crate::wfm::table::DerivativeTable;
 
 /// The level-flight or given-α linear model of `geom` at Mach `mach`, geopotential altitude
 /// `altitude` (m); `alpha` in rad (`None`: level flight). Returns the model and the α used
@@ -31,7 +32,7 @@ pub fn geometry_linear_model(
         Some(a) => return Err(Error::invalid("alpha", format!("{a}: not a finite number"))),
         None => level_alpha(geom, mach, altitude, method)?,
     };
-    let table = geometry::derivative_table(geom, &[mach], altitude, &[alpha], method)?;
+    let table = DerivativeTable::from_geometry(geom, &[mach], altitude, &[alpha], method)?;
     let sample = table.at(mach, alpha)?;
     let case = FlightCase {
         mach,
@@ -47,7 +48,7 @@ pub fn level_alpha(geom: &Geometry, mach: f64, altitude: f64, method: Method) ->
     let alphas: Vec<f64> = (0..=50)
         .map(|i| (-5.0 + 0.5 * i as f64).to_radians())
         .collect();
-    let table = geometry::derivative_table(geom, &[mach], altitude, &alphas, method)?;
+    let table = DerivativeTable::from_geometry(geom, &[mach], altitude, &alphas, method)?;
     let atm = crate::atmosphere::isa(altitude)?;
     let qbar = atm.dynamic_pressure(atm.speed_from_mach(mach));
     let cl_level = table.mass.mass * crate::units::G0 / (qbar * table.reference.area);
