@@ -17,6 +17,8 @@ use cli::run;
 
 #[path = "../../aerostab/tests/support/jsbsim_dir.rs"]
 mod jsbsim_dir;
+#[path = "../../aerostab/tests/support/pyref.rs"]
+mod pyref;
 
 fn aircraft_dir() -> Option<PathBuf> {
     jsbsim_dir::aircraft_dir("jsbsim_cli")
@@ -25,29 +27,12 @@ fn aircraft_dir() -> Option<PathBuf> {
 /// JSBSim's own FULL trim of `name` at (altitude ft, speed ft/s) cases, from
 /// `crates/aerostab/tests/data/jsbsim/linearize_reference.py`.
 fn jsbsim_trims(cases: &[(f64, f64)]) -> Vec<Value> {
-    let py = std::env::var("AEROSTAB_PYTHON").unwrap_or_else(|_| "python3".into());
-    let script = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../aerostab/tests/data/jsbsim/linearize_reference.py"
-    );
-    let out = std::env::temp_dir().join(format!(
-        "aerostab_jsbsim_cli_ref_{}.json",
-        std::process::id()
-    ));
-    let mut cmd = std::process::Command::new(py);
-    cmd.arg(script).arg("--no-defaults").arg("--out").arg(&out);
+    let mut args = vec!["--no-defaults".to_string()];
     for (h, v) in cases {
-        cmd.arg("--case").arg(format!("737,{h},{v}"));
+        args.push("--case".into());
+        args.push(format!("737,{h},{v}"));
     }
-    let o = cmd.output().expect("runs python");
-    assert!(
-        o.status.success(),
-        "reference script failed:\n{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let text = std::fs::read_to_string(&out).expect("reference JSON");
-    let _ = std::fs::remove_file(&out);
-    serde_json::from_str(&text).expect("reference JSON parses")
+    pyref::jsbsim_linearisations(&args)
 }
 
 #[test]

@@ -17,31 +17,13 @@
 mod cli;
 #[path = "../../aerostab/tests/support/jsbsim_dir.rs"]
 mod jsbsim_dir;
+#[path = "../../aerostab/tests/support/pyref.rs"]
+mod pyref;
 
 use serde_json::Value;
-use std::process::Command;
 
 fn reference() -> Vec<Value> {
-    let py = std::env::var("AEROSTAB_PYTHON").unwrap_or_else(|_| "python3".into());
-    let script = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../aerostab/tests/data/jsbsim/linearize_reference.py"
-    );
-    let out = std::env::temp_dir().join(format!("aerostab_linref_{}.json", std::process::id()));
-    let o = Command::new(py)
-        .arg(script)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("runs python");
-    assert!(
-        o.status.success(),
-        "reference script failed:\n{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let text = std::fs::read_to_string(&out).expect("reference JSON");
-    let _ = std::fs::remove_file(&out);
-    serde_json::from_str(&text).expect("reference JSON parses")
+    pyref::jsbsim_linearisations(&[])
 }
 
 /// (ωn, ζ) of a named mode of JSBSim's block `block` ("longitudinal" or "lateral").

@@ -68,21 +68,10 @@ pub mod ix {
 /// The rigid-body state (SI, see [`STATE_NAMES`]).
 pub type RigidState = SVector<f64, 12>;
 
-/// The inertia combinations c1…c9 of Stevens & Lewis eq. (1.7-19).
+/// The inertia combinations c1…c9 of Stevens & Lewis eq. (1.7-19)
+/// ([`MassProperties::inertia_constants`]).
 pub fn inertia_constants(m: &MassProperties) -> [f64; 9] {
-    let (ixx, iyy, izz, ixz) = (m.ixx, m.iyy, m.izz, m.ixz);
-    let g = ixx * izz - ixz * ixz;
-    [
-        ((iyy - izz) * izz - ixz * ixz) / g,
-        (ixx - iyy + izz) * ixz / g,
-        izz / g,
-        ixz / g,
-        (izz - ixx) / iyy,
-        ixz / iyy,
-        1.0 / iyy,
-        (ixx * (ixx - iyy) + ixz * ixz) / g,
-        ixx / g,
-    ]
+    m.inertia_constants()
 }
 
 /// The rate of every rigid-body state for forces and moments `fm` (module equations).

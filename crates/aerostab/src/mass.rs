@@ -27,6 +27,26 @@ pub struct MassProperties {
 }
 
 impl MassProperties {
+    /// The inertia combinations c1…c9 of Stevens & Lewis eq. (1.7-19) (Γ = Ixx Izz − Ixz²):
+    /// c1 = ((Iyy − Izz) Izz − Ixz²)/Γ, c2 = (Ixx − Iyy + Izz) Ixz/Γ, c3 = Izz/Γ, c4 = Ixz/Γ,
+    /// c5 = (Izz − Ixx)/Iyy, c6 = Ixz/Iyy, c7 = 1/Iyy, c8 = (Ixx (Ixx − Iyy) + Ixz²)/Γ,
+    /// c9 = Ixx/Γ (SI).
+    pub fn inertia_constants(&self) -> [f64; 9] {
+        let (ixx, iyy, izz, ixz) = (self.ixx, self.iyy, self.izz, self.ixz);
+        let g = ixx * izz - ixz * ixz;
+        [
+            ((iyy - izz) * izz - ixz * ixz) / g,
+            (ixx - iyy + izz) * ixz / g,
+            izz / g,
+            ixz / g,
+            (izz - ixx) / iyy,
+            ixz / iyy,
+            1.0 / iyy,
+            (ixx * (ixx - iyy) + ixz * ixz) / g,
+            ixx / g,
+        ]
+    }
+
     /// Checks m, Ixx, Iyy, Izz > 0 and finite and Ixz² < Ixx Izz (positive-definite inertia
     /// tensor); the error names the offending quantity.
     pub fn validate(&self) -> Result<()> {

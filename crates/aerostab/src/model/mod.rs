@@ -91,19 +91,7 @@ pub struct InertiaConstants(pub [f64; 9]);
 impl InertiaConstants {
     /// Exact constants from the inertias (body axes).
     pub fn from_inertia(m: &MassProperties) -> Self {
-        let (ixx, iyy, izz, ixz) = (m.ixx, m.iyy, m.izz, m.ixz);
-        let g = ixx * izz - ixz * ixz;
-        InertiaConstants([
-            ((iyy - izz) * izz - ixz * ixz) / g,
-            (ixx - iyy + izz) * ixz / g,
-            izz / g,
-            ixz / g,
-            (izz - ixx) / iyy,
-            ixz / iyy,
-            1.0 / iyy,
-            (ixx * (ixx - iyy) + ixz * ixz) / g,
-            ixx / g,
-        ])
+        InertiaConstants(m.inertia_constants())
     }
 }
 
