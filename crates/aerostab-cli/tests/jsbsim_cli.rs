@@ -111,3 +111,76 @@ fn trim_model_xml_matches_direct_trim() {
     assert!(err.contains("frozen at Mach 0.754"), "{err}");
     assert!(out.contains("NOTIONAL engine"), "{out}");
 }
+
+/// `--set` holds a named input of the JSBSim file at a value: the 737 with the gear up
+/// (`--set gear/gear-pos-norm=0`) trims like JSBSim 1.3.3's FULL trim with
+/// `gear/gear-cmd-norm = 0` at 30000 ft, 750 ft/s: α within 0.1°, elevator within 0.2°, throttle
+/// within 0.01 (JSBSim: 0.766 gear up against 0.929 gear down, so the gear's drag is in).
+/// `--sideslip` on the same file is paper 000's steady sideslip evaluated directly: it
+/// converges at α 10°, β 3° on the JSBSim F-16, with no sampling warning.
+#[test]
+fn set_holds_an_input_and_sideslip_is_direct() {
+    let Some(dir) = aircraft_dir() else { return };
+    let xml = dir.join("737/737.xml");
+    let refs = pyref::jsbsim_linearisations(&[
+        "--no-defaults".into(),
+        "--case".into(),
+        "737,30000,750".into(),
+        "--set".into(),
+        "gear/gear-cmd-norm=0".into(),
+    ]);
+    let r = &refs[0]["trim"];
+    let (ok, out, err) = run(&[
+        "trim",
+        "--model",
+        xml.to_str().unwrap(),
+        "--speed",
+        "750",
+        "--altitude",
+        "30000",
+        "--units",
+        "imperial",
+        "--set",
+        "gear/gear-pos-norm=0",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let t = &serde_json::from_str::<Value>(&out).unwrap()["trim"];
+    let a = t["alpha_deg"].as_f64().unwrap();
+    let e = t["controls"]["fcs/elevator-pos-rad"]["value"]
+        .as_f64()
+        .unwrap();
+    let th = t["controls"]["fcs/throttle-pos-norm[0]"]["value"]
+        .as_f64()
+        .unwrap();
+    let a0 = r["alpha_rad"].as_f64().unwrap().to_degrees();
+    let e0 = r["surfaces_rad"]["elevator"].as_f64().unwrap().to_degrees();
+    let th0 = r["engines"][0]["throttle_pos_norm"].as_f64().unwrap();
+    eprintln!("737 gear up: alpha {a:.4} vs {a0:.4}, elevator {e:.4} vs {e0:.4}, throttle {th:.4} vs {th0:.4}");
+    assert!((a - a0).abs() < 0.1 && (e - e0).abs() < 0.2 && (th - th0).abs() < 0.01);
+
+    let f16 = dir.join("f16/f16.xml");
+    let (ok, out, err) = run(&[
+        "trim",
+        "--sideslip",
+        "--alpha",
+        "10",
+        "--beta",
+        "3",
+        "--altitude",
+        "3000",
+        "--model",
+        f16.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    assert!(!err.contains("sampled"), "{err}");
+    let t = &serde_json::from_str::<Value>(&out).unwrap()["trim"];
+    assert_eq!(t["converged"], true);
+    assert!(
+        t["paper_000_steady_sideslip"]["weight_coefficient"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+}

@@ -26,13 +26,9 @@ pub enum Direct {
     Geometry(PathBuf),
 }
 
-/// The model to fly on the generic path, when `--model` names a JSBSim file or `--geometry`
-/// is given and the trim is speed-given (steady-sideslip trims of JSBSim files still use the
-/// sampled tables).
+/// The model to fly on the generic path, when `--model` names a JSBSim file (any trim) or
+/// `--geometry` is given (speed-given trims: the derivatives are estimated at the trim's Mach).
 pub fn direct_path(args: &TrimArgs) -> Option<Direct> {
-    if args.sideslip {
-        return None;
-    }
     if let Some(g) = &args.model.geometry {
         return Some(Direct::Geometry(g.clone()));
     }
@@ -183,10 +179,118 @@ pub fn trim(args: &TrimArgs, which: &Direct, as_json: bool) -> CmdResult {
     with_model(args, which, &|m| trim_one(args, m, as_json))
 }
 
+/// Paper 000's steady straight sideslip trim of a flight model
+/// ([`aerostab::trim::sideslip_model::trim_sideslip_model`]): α, β, θ given; the speed from
+/// eq. 12 at each point's own Mach and q̄.
+fn sideslip(
+    args: &TrimArgs,
+    model: &dyn FlightModel,
+) -> Result<aerostab::trim::sideslip_model::ModelSideslipOutcome, Box<dyn std::error::Error>> {
+    let alpha = args.alpha.ok_or("--sideslip needs --alpha DEG")?;
+    let beta = args.beta.ok_or("--sideslip needs --beta DEG")?;
+    if args.weight.is_some() {
+        return Err(
+            "--weight is not available with a JSBSim file: its mass balance gives the weight"
+                .into(),
+        );
+    }
+    for (flag, v) in [
+        ("--alpha", alpha),
+        ("--beta", beta),
+        ("--theta", args.theta.unwrap_or(0.0)),
+    ] {
+        if !(v.is_finite() && v.abs() < 90.0) {
+            return Err(format!("{flag} {v}: must lie strictly between -90 and 90 deg").into());
+        }
+    }
+    let spec = aerostab::trim::SideslipSpec {
+        alpha: alpha * RAD_PER_DEG,
+        beta: beta * RAD_PER_DEG,
+        theta: args.theta.unwrap_or(0.0) * RAD_PER_DEG,
+        altitude: args.altitude.si(args.units.system().length_to_si()),
+        weight: None,
+    };
+    Ok(aerostab::trim::sideslip_model::trim_sideslip_model(
+        model, &spec, None,
+    ))
+}
+
+/// The trim of the command: speed-given, or paper 000's steady sideslip with `--sideslip`
+/// (then also the model the trim is an equilibrium of: the needed thrust applied).
+fn any_trim(
+    args: &TrimArgs,
+    model: &dyn FlightModel,
+) -> Result<(ModelTrimOutcome, Option<Value>), Box<dyn std::error::Error>> {
+    if !args.sideslip {
+        let mut sp = spec(args)?;
+        sp.controls = held_controls(args, model)?;
+        return Ok((trim_model(model, &sp, None), None));
+    }
+    if !args.set.is_empty() {
+        return Err("--set is not available with --sideslip yet (the steady-sideslip trim holds the model's defaults)".into());
+    }
+    use aerostab::trim::sideslip_model::ModelSideslipOutcome;
+    Ok(match sideslip(args, model)? {
+        ModelSideslipOutcome::Trimmed(t) => {
+            let extra = json!({
+                "paper_000_steady_sideslip": {
+                    "weight_coefficient": t.weight_coefficient,
+                    "thrust_coefficient": t.thrust_coefficient,
+                    "throttle": t.throttle,
+                    "thrust_exceeds_max": t.thrust_exceeds_max,
+                    "thrust_below_idle": t.thrust_below_idle,
+                    "speed_iterations": t.speed_iterations,
+                }
+            });
+            (ModelTrimOutcome::Trimmed(t.model_trim()), Some(extra))
+        }
+        ModelSideslipOutcome::Untrimmable { reason, iterations } => {
+            (ModelTrimOutcome::Untrimmable { reason, iterations }, None)
+        }
+    })
+}
+
+/// The model's control vector with the `--set NAME=VALUE` overrides (errors name the input
+/// and list the model's inputs).
+pub fn held_controls(
+    args: &TrimArgs,
+    model: &dyn FlightModel,
+) -> Result<Option<Vec<f64>>, Box<dyn std::error::Error>> {
+    if args.set.is_empty() {
+        return Ok(None);
+    }
+    let mut u = model.default_controls();
+    for item in &args.set {
+        let (name, value) = item
+            .split_once('=')
+            .ok_or_else(|| format!("--set {item}: expected NAME=VALUE"))?;
+        let v: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| format!("--set {item}: {value:?} is not a number"))?;
+        let k = model.control_by_name(name.trim())?;
+        let c = &model.controls()[k];
+        if !(v.is_finite() && v >= c.min && v <= c.max) {
+            return Err(format!(
+                "--set {item}: {v} is outside the input's range {}…{} {}",
+                c.min, c.max, c.unit
+            )
+            .into());
+        }
+        u[k] = v;
+    }
+    Ok(Some(u))
+}
+
 fn trim_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResult {
-    let out = trim_model(model, &spec(args)?, None);
+    let (out, extra) = any_trim(args, model)?;
     let u = args.units.system();
-    let v = trim_json(model, &out, u);
+    let mut v = trim_json(model, &out, u);
+    if let (Some(e), Some(o)) = (extra, v.as_object_mut()) {
+        if let Some(e) = e.as_object() {
+            o.extend(e.clone());
+        }
+    }
     let text = if as_json {
         format!(
             "{}\n",
@@ -233,6 +337,13 @@ fn text_of(model: &dyn FlightModel, v: &Value) -> String {
             );
         }
     }
+    let ss = &v["paper_000_steady_sideslip"];
+    if ss["thrust_below_idle"] == json!(true) {
+        let _ = writeln!(o, "  NOTE: the thrust this steady sideslip needs is below idle (a descent held by a drag device); it is applied as a fixed thrust");
+    }
+    if ss["thrust_exceeds_max"] == json!(true) {
+        let _ = writeln!(o, "  NOTE: the thrust this steady sideslip needs exceeds the engine's maximum; it is applied as a fixed thrust");
+    }
     for n in v["validity_notes"].as_array().into_iter().flatten() {
         let _ = writeln!(o, "  NOTE: {}", n.as_str().unwrap_or(""));
     }
@@ -246,7 +357,33 @@ pub fn linearize(args: &TrimArgs, which: &Direct, as_json: bool) -> CmdResult {
 }
 
 fn linearize_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResult {
-    let out = trim_model(model, &spec(args)?, None);
+    if args.sideslip {
+        use aerostab::trim::sideslip_model::ModelSideslipOutcome;
+        let t = match sideslip(args, model)? {
+            ModelSideslipOutcome::Trimmed(t) => t,
+            ModelSideslipOutcome::Untrimmable { reason, .. } => {
+                return Err(format!("cannot linearise: the point is untrimmable — {reason}").into())
+            }
+        };
+        // The point is an equilibrium of the model with the needed thrust applied.
+        let applied = t.with_thrust(model);
+        return linearize_about(
+            args,
+            &applied,
+            ModelTrimOutcome::Trimmed(t.model_trim()),
+            as_json,
+        );
+    }
+    let (out, _) = any_trim(args, model)?;
+    linearize_about(args, model, out, as_json)
+}
+
+fn linearize_about(
+    args: &TrimArgs,
+    model: &dyn FlightModel,
+    out: ModelTrimOutcome,
+    as_json: bool,
+) -> CmdResult {
     let u = args.units.system();
     let t = match &out {
         ModelTrimOutcome::Trimmed(t) => t,

@@ -263,8 +263,17 @@ pub fn run(args: &Args) -> CmdResult {
             run_flight_model(args, &grid, model, path, "stability derivatives estimated from the geometry, flown as linear aerodynamics about the reference condition", altitude, options, sweep)?
         }
         (Some(path), _)
-            if aerostab::load::is_jsbsim_file(path) && controls == Controls::Trimmed =>
+            if aerostab::load::is_jsbsim_file(path) && controls != Controls::Trimmed =>
         {
+            return Err(format!(
+                "--controls fixed:… is not available yet for a JSBSim file evaluated directly ({}); \
+                 run the trimmed envelope, or `aerostab import-jsbsim` the file and run its export \
+                 (the S&L table form sampled at one Mach, with what that loses listed)",
+                path.display()
+            )
+            .into());
+        }
+        (Some(path), _) if aerostab::load::is_jsbsim_file(path) => {
             if weight.is_some() || args.xcg.is_some() {
                 return Err(format!(
                     "--weight and --xcg are not available with the JSBSim file {}: its mass \

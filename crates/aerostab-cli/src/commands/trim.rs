@@ -137,6 +137,12 @@ pub struct TrimArgs {
     /// `91kN`, `20500lbf`. Default: the model's.
     #[arg(long, value_parser = values::force, allow_hyphen_values = true)]
     pub weight: Option<Quantity>,
+    /// Sets a control input of a JSBSim file or geometry model that the trim holds, in the
+    /// input's own unit (`-pos-rad` inputs in rad, `-norm` inputs normalised):
+    /// `--set gear/gear-pos-norm=0` (repeatable). Trimmed inputs (elevator, aileron, rudder,
+    /// throttles) are solved whatever is set.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Units of lengths, speeds, masses and forces in inputs and outputs.
     #[arg(long, value_enum, default_value = "si")]
     pub units: Units,
