@@ -297,7 +297,7 @@ fn trim_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResul
             serde_json::to_string_pretty(&json!({"trim": v, "units": units_json(u)}))?
         )
     } else {
-        text_of(model, &v)
+        text_of(model, &v, u)
     };
     emit(&text)?;
     if out.trim().is_none() {
@@ -306,7 +306,7 @@ fn trim_one(args: &TrimArgs, model: &dyn FlightModel, as_json: bool) -> CmdResul
     Ok(())
 }
 
-fn text_of(model: &dyn FlightModel, v: &Value) -> String {
+fn text_of(model: &dyn FlightModel, v: &Value, u: UnitSystem) -> String {
     use std::fmt::Write;
     let mut o = String::new();
     let _ = writeln!(o, "{} ({})", model.name(), model.source());
@@ -314,18 +314,23 @@ fn text_of(model: &dyn FlightModel, v: &Value) -> String {
         let _ = writeln!(o, "UNTRIMMABLE: {}", v["reason"].as_str().unwrap_or(""));
         return o;
     }
-    for k in [
-        "speed",
-        "altitude",
-        "mach",
-        "dynamic_pressure_pa",
-        "alpha_deg",
-        "beta_deg",
-        "phi_deg",
-        "theta_deg",
-        "thrust",
+    for (k, unit) in [
+        ("speed", u.speed_name()),
+        ("altitude", u.length_name()),
+        ("mach", ""),
+        ("dynamic_pressure_pa", "Pa"),
+        ("alpha_deg", "deg"),
+        ("beta_deg", "deg"),
+        ("phi_deg", "deg"),
+        ("theta_deg", "deg"),
+        ("thrust", u.force_name()),
     ] {
-        let _ = writeln!(o, "  {k:<20} {:.6}", v[k].as_f64().unwrap_or(f64::NAN));
+        let name = k.trim_end_matches("_deg").trim_end_matches("_pa");
+        let _ = writeln!(
+            o,
+            "  {name:<20} {:>14.6} {unit}",
+            v[k].as_f64().unwrap_or(f64::NAN)
+        );
     }
     if let Some(c) = v["controls"].as_object() {
         for (name, x) in c {
@@ -414,7 +419,7 @@ fn linearize_about(
         emit(&format!("{}\n", serde_json::to_string_pretty(&v)?))?;
         return Ok(());
     }
-    let mut o = text_of(model, &trim_json(model, &out, u));
+    let mut o = text_of(model, &trim_json(model, &out, u), u);
     use std::fmt::Write;
     let _ = writeln!(
         o,
