@@ -11,7 +11,7 @@
 //! | equations of motion | [`eom`] |
 //! | trim | [`trim`] |
 //! | linearisation | [`linearise`] |
-//! | analysis | [`eigen`], [`modes`], [`criteria`] (Kalviste, Cn_β,dyn), [`wfm`] (weight functions), [`envelope`] (α–β sweep), [`simulate`] |
+//! | analysis | [`eigen`], [`continuation`] (equilibrium branches, folds, Hopf points), [`modes`], [`criteria`] (Kalviste, Cn_β,dyn), [`wfm`] (weight functions), [`envelope`] (α–β sweep), [`simulate`] |
 //! | report | [`plot`] |
 //!
 //! SI units are used inside the library; angles are radians. Degrees and imperial units
@@ -20,6 +20,7 @@
 #![warn(missing_docs)]
 
 pub mod atmosphere;
+pub mod continuation;
 pub mod criteria;
 pub mod dynamics;
 pub mod eigen;
