@@ -40,6 +40,8 @@ enum Command {
     Derivatives(commands::derivatives::Args),
     /// Convert a JSBSim aircraft XML file to aerostab's model format.
     ImportJsbsim(commands::import_jsbsim::Args),
+    /// Continue equilibria in a control: folds, Hopf points, branch points, bifurcation diagram.
+    Continue(commands::continue_cmd::Args),
 }
 
 /// Restores the default SIGPIPE action so that `aerostab … | head` ends quietly, as Unix
@@ -66,6 +68,7 @@ fn main() -> ExitCode {
         Command::Wfm(a) => commands::wfm::run(a),
         Command::Derivatives(a) => commands::derivatives::run(a),
         Command::ImportJsbsim(a) => commands::import_jsbsim::run(a),
+        Command::Continue(a) => commands::continue_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -2,6 +2,7 @@
 
 pub mod aero_plot;
 pub mod bench;
+pub mod continue_cmd;
 pub mod derivatives;
 pub mod direct;
 pub mod envelope;

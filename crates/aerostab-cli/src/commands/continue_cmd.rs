@@ -1,0 +1,293 @@
+//! `aerostab continue`: pseudo-arclength continuation of the equilibria of a reduced model in
+//! one control, with folds, Hopf points and branch points (`aerostab::continuation`).
+//! Controls and states are in degrees (deg/s) at this interface.
+
+use super::CmdResult;
+use aerostab::continuation::diagram::{BifurcationDiagram, Marker};
+use aerostab::continuation::mehra_b::{MehraB, MehraBField, MehraControl, STATE_NAMES};
+use aerostab::continuation::{continue_equilibria, Branch, Settings};
+use clap::Parser;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `aerostab continue`.
+#[derive(Parser, Debug)]
+pub struct Args {
+    /// The model: `mehra-b` (Mehra's Aircraft B, 5 states α, β, p, q, r).
+    #[arg(long)]
+    aircraft: String,
+    /// The continuation parameter: `aileron` or `elevator` (degrees).
+    #[arg(long)]
+    parameter: String,
+    /// Parameter range LO:HI in degrees.
+    #[arg(long, default_value = "-45:45", allow_hyphen_values = true)]
+    range: String,
+    /// Hold a control: NAME=VALUE in degrees (repeatable), e.g. `elevator=-3`.
+    #[arg(long = "set", allow_hyphen_values = true)]
+    set: Vec<String>,
+    /// Parameter value (deg) of the start equilibrium (the symmetric trim when the other
+    /// controls allow it).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    start: f64,
+    /// Largest arclength step (rad-scaled units).
+    #[arg(long, default_value_t = 0.02)]
+    ds_max: f64,
+    /// State drawn in the bifurcation diagram: alpha, beta, p, q or r.
+    #[arg(long, default_value = "p")]
+    plot_state: String,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+    /// Directory for branch.csv and the diagram (bifurcation.svg / .png).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn err(msg: impl Into<String>) -> Box<dyn std::error::Error> {
+    msg.into().into()
+}
+
+/// State in interface units: deg and deg/s, labelled.
+fn state_json(x: &[f64]) -> Value {
+    let mut m = serde_json::Map::new();
+    for (name, v) in STATE_NAMES.iter().zip(x) {
+        let key = if *name == "alpha" || *name == "beta" {
+            format!("{name}_deg")
+        } else {
+            format!("{name}_deg_s")
+        };
+        m.insert(key, json!(v.to_degrees()));
+    }
+    Value::Object(m)
+}
+
+fn parse_range(s: &str) -> Result<(f64, f64), Box<dyn std::error::Error>> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or_else(|| err(format!("--range `{s}`: expected LO:HI in degrees")))?;
+    let lo: f64 = a
+        .trim()
+        .parse()
+        .map_err(|_| err(format!("--range `{s}`: `{a}` is not a number")))?;
+    let hi: f64 = b
+        .trim()
+        .parse()
+        .map_err(|_| err(format!("--range `{s}`: `{b}` is not a number")))?;
+    if lo.is_nan() || hi.is_nan() || lo >= hi {
+        return Err(err(format!("--range `{s}`: LO must be below HI")));
+    }
+    Ok((lo, hi))
+}
+
+fn control(name: &str) -> Result<MehraControl, Box<dyn std::error::Error>> {
+    match name {
+        "aileron" => Ok(MehraControl::Aileron),
+        "elevator" => Ok(MehraControl::Elevator),
+        other => Err(err(format!(
+            "mehra-b has no control `{other}`: use aileron or elevator (its rudder has no control power)"
+        ))),
+    }
+}
+
+/// Writes `text` to `path` through a temporary file in the same directory and a rename.
+fn write_atomic(path: &Path, text: &str) -> CmdResult {
+    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
+    std::fs::write(&tmp, text).map_err(|e| err(format!("{}: {e}", tmp.display())))?;
+    std::fs::rename(&tmp, path).map_err(|e| err(format!("{}: {e}", path.display())))?;
+    Ok(())
+}
+
+fn branch_csv(branch: &Branch, parameter: &str) -> String {
+    let mut s = format!(
+        "{parameter}_deg,alpha_deg,beta_deg,p_deg_s,q_deg_s,r_deg_s,stable,n_unstable,max_real_eig_1_s\n"
+    );
+    for p in &branch.points {
+        let nu = p.eigenvalues.iter().filter(|l| l.re > 0.0).count();
+        let maxre = p
+            .eigenvalues
+            .iter()
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max);
+        s.push_str(&format!("{:.8}", p.parameter.to_degrees()));
+        for v in &p.state {
+            s.push_str(&format!(",{:.8}", v.to_degrees()));
+        }
+        s.push_str(&format!(",{},{nu},{maxre:.8}\n", p.stable));
+    }
+    s
+}
+
+/// Runs `aerostab continue`.
+pub fn run(args: &Args) -> CmdResult {
+    if args.aircraft != "mehra-b" {
+        return Err(err(format!(
+            "--aircraft `{}`: the embedded continuation model is `mehra-b`",
+            args.aircraft
+        )));
+    }
+    let parameter = control(&args.parameter)?;
+    let (lo, hi) = parse_range(&args.range)?;
+    let mut base = MehraB::default();
+    let mut held = serde_json::Map::new();
+    for s in &args.set {
+        let (name, value) = s
+            .split_once('=')
+            .ok_or_else(|| err(format!("--set `{s}`: expected NAME=VALUE (degrees)")))?;
+        let v: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| err(format!("--set `{s}`: `{value}` is not a number")))?;
+        match control(name.trim())? {
+            c if c == parameter => {
+                return Err(err(format!("--set `{s}`: `{name}` is the parameter")))
+            }
+            MehraControl::Aileron => base.aileron = v.to_radians(),
+            MehraControl::Elevator => base.elevator = v.to_radians(),
+        }
+        held.insert(format!("{}_deg", name.trim()), json!(v));
+    }
+    let mut start = base;
+    match parameter {
+        MehraControl::Aileron => start.aileron = args.start.to_radians(),
+        MehraControl::Elevator => start.elevator = args.start.to_radians(),
+    }
+    let field = MehraBField { base, parameter };
+    let settings = Settings {
+        mu_min: lo.to_radians(),
+        mu_max: hi.to_radians(),
+        ds_initial: 0.005,
+        ds_max: args.ds_max,
+        max_points: 20000,
+        ..Settings::default()
+    };
+    let branch = continue_equilibria(
+        &field,
+        &start.symmetric_trim(),
+        args.start.to_radians(),
+        &settings,
+    )?;
+
+    let bifs: Vec<Value> = branch
+        .bifurcations
+        .iter()
+        .map(|b| {
+            let mut v = json!({
+                "kind": b.kind.name(),
+                "parameter_value": b.parameter.to_degrees(),
+                "state": state_json(&b.state),
+                "eigenvalues": b.eigenvalues.iter().map(|l| json!({"re": l.re, "im": l.im})).collect::<Vec<_>>(),
+            });
+            if let (Some(w), Some(l1)) = (b.frequency, b.lyapunov) {
+                v["frequency_rad_s"] = json!(w);
+                v["lyapunov_coefficient"] = json!(l1);
+                v["lyapunov_sign"] = json!(l1.signum() as i32);
+                v["criticality"] = json!(if l1 < 0.0 { "supercritical" } else { "subcritical" });
+            }
+            v
+        })
+        .collect();
+
+    if let Some(dir) = &args.out {
+        std::fs::create_dir_all(dir).map_err(|e| err(format!("{}: {e}", dir.display())))?;
+        write_atomic(
+            &dir.join("branch.csv"),
+            &branch_csv(&branch, &args.parameter),
+        )?;
+        let k = STATE_NAMES
+            .iter()
+            .position(|n| *n == args.plot_state)
+            .ok_or_else(|| {
+                err(format!(
+                    "--plot-state `{}`: use alpha, beta, p, q or r",
+                    args.plot_state
+                ))
+            })?;
+        let unit = if k < 2 { "deg" } else { "deg/s" };
+        let mut counts = [0usize; 3];
+        let markers = branch
+            .bifurcations
+            .iter()
+            .map(|b| {
+                let (i, tag) = match b.kind.name() {
+                    "fold" => (0, "F"),
+                    "hopf" => (1, "H"),
+                    _ => (2, "BP"),
+                };
+                counts[i] += 1;
+                Marker {
+                    x: b.parameter.to_degrees(),
+                    y: b.state[k].to_degrees(),
+                    label: format!(" {tag}{}", counts[i]),
+                }
+            })
+            .collect();
+        let fixed: Vec<String> = held.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+        let fig = BifurcationDiagram {
+            title: format!(
+                "Mehra Aircraft B: equilibria in {} ({})",
+                args.parameter,
+                fixed.join(", ")
+            ),
+            x_label: format!("{} (deg)", args.parameter),
+            y_label: format!("{} ({unit})", args.plot_state),
+            points: branch
+                .points
+                .iter()
+                .map(|p| (p.parameter.to_degrees(), p.state[k].to_degrees(), p.stable))
+                .collect(),
+            markers,
+        };
+        aerostab::plot::save_svg_and_png(&fig, &dir.join("bifurcation"))?;
+    }
+
+    if args.json {
+        let out = json!({
+            "aircraft": "mehra-b",
+            "source": "Mehra's Aircraft B; equations and coefficients of the Bristol Dynamical Systems Toolbox (ecoetzee/Dynamical-Systems-Toolbox-V2, dynasysdemos/aeromehrab/misc/func.m, alpha0 = 0)",
+            "parameter": args.parameter,
+            "parameter_unit": "deg",
+            "range_deg": [lo, hi],
+            "held": held,
+            "start_deg": args.start,
+            "n_points": branch.points.len(),
+            "notes": branch.notes,
+            "bifurcations": bifs,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+    } else {
+        println!(
+            "Mehra Aircraft B: {} points on the branch in {} ({lo}..{hi} deg)",
+            branch.points.len(),
+            args.parameter
+        );
+        for n in &branch.notes {
+            println!("  {n}");
+        }
+        println!(
+            "{:<13} {:>12} {:>10} {:>10} {:>10}  note",
+            "kind", "param_deg", "alpha_deg", "beta_deg", "p_deg_s"
+        );
+        for b in &branch.bifurcations {
+            let extra = match (b.frequency, b.lyapunov) {
+                (Some(w), Some(l1)) => format!(
+                    "ω = {w:.4} rad/s, l1 = {l1:.4e} ({})",
+                    if l1 < 0.0 {
+                        "supercritical"
+                    } else {
+                        "subcritical"
+                    }
+                ),
+                _ => String::new(),
+            };
+            println!(
+                "{:<13} {:>12.5} {:>10.4} {:>10.4} {:>10.3}  {extra}",
+                b.kind.name(),
+                b.parameter.to_degrees(),
+                b.state[0].to_degrees(),
+                b.state[1].to_degrees(),
+                b.state[2].to_degrees()
+            );
+        }
+    }
+    Ok(())
+}
