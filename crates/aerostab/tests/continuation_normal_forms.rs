@@ -178,3 +178,31 @@ fn neutral_saddle_is_not_a_hopf_point() {
     );
     assert!(b.points.iter().all(|p| !p.stable));
 }
+
+#[test]
+fn lyapunov_coefficient_with_quadratic_terms() {
+    // ẋ = μx − y + x² + xy + σx(x² + y²), ẏ = x + μy + xy + σy(x² + y²). Guckenheimer &
+    // Holmes (1983) eq. (3.4.11) for ẋ = −ωy + f, ẏ = ωx + g gives
+    // a = (f_xxx + f_xyy + g_xxy + g_yyy)/16 + [f_xy(f_xx + f_yy) − g_xy(g_xx + g_yy)
+    //     − f_xx g_xx + f_yy g_yy]/(16ω) = σ + 1/8, and l₁ = 2a/ω with ⟨q, q⟩ = 1 (as for the
+    // normal form above). The quadratic terms make σ = −0.05 subcritical.
+    for (sigma, exact) in [(-0.05, 0.15), (-0.3, -0.35)] {
+        let f = FnField {
+            n: 2,
+            f: move |x: &[f64], mu: f64, o: &mut [f64]| {
+                let r2 = x[0] * x[0] + x[1] * x[1];
+                o[0] = mu * x[0] - x[1] + x[0] * x[0] + x[0] * x[1] + sigma * x[0] * r2;
+                o[1] = x[0] + mu * x[1] + x[0] * x[1] + sigma * x[1] * r2;
+            },
+        };
+        let b = continue_equilibria(&f, &[0.0, 0.0], -0.3, &settings(-0.5, 0.5)).unwrap();
+        let k = kinds(&b);
+        assert_eq!(k.len(), 1, "{k:?}");
+        let h = &b.bifurcations[0];
+        assert_eq!(h.kind, BifurcationKind::Hopf);
+        assert!(h.parameter.abs() < TOL);
+        let l1 = h.lyapunov.unwrap();
+        println!("quadratic terms, σ = {sigma}: l1 = {l1:.6} (exact {exact})");
+        assert!((l1 - exact).abs() < 1e-3, "l1 = {l1}");
+    }
+}
