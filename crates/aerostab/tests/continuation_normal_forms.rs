@@ -159,7 +159,7 @@ fn lyapunov_coefficient_of_a_rotated_normal_form() {
 
 #[test]
 fn neutral_saddle_is_not_a_hopf_point() {
-    // ẋ = μx + y, ẏ = x − y²... at the origin f_x = [[μ, 1], [1, 0]]: eigenvalues
+    // ẋ = μx + y, ẏ = x + x²y: at the origin f_x = [[μ, 1], [1, 0]]: eigenvalues
     // (μ ± √(μ² + 4))/2, real, sum μ: the bialternate test function crosses zero at μ = 0
     // with λ = ±1 (a neutral saddle), which is not a Hopf point.
     let f = FnField {
