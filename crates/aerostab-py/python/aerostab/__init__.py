@@ -1,0 +1,242 @@
+"""aerostab — aircraft stability analysis (trim, linearisation, eigenmodes) from Python.
+
+A thin layer over the native module ``aerostab._aerostab`` (PyO3), which calls the same
+library functions as the ``aerostab`` command. Units: SI and radians everywhere (speeds m/s,
+altitudes m, angles rad, rates rad/s); results carry the library's own field names.
+
+    >>> import aerostab
+    >>> f16 = aerostab.f16()
+    >>> t = f16.trim(speed=153.0, altitude=0.0)          # level trim, m/s and m
+    >>> t.alpha, t.controls["elevator"], t.throttle       # rad, rad, 0..1
+    >>> lin = f16.linearize(speed=153.0)
+    >>> lin.a, lin.states, lin.state_units                # numpy 8x8, names, units
+    >>> [(m.name, m.wn, m.zeta) for m in lin.modes]
+"""
+
+import json as _json
+
+import numpy as _np
+
+from ._aerostab import AerostabError, __version__
+from ._aerostab import Aircraft as _Aircraft
+
+__all__ = [
+    "AerostabError",
+    "Aircraft",
+    "Mode",
+    "Modes",
+    "StateSpace",
+    "Linearization",
+    "TrimResult",
+    "f16",
+    "load",
+    "linear_model",
+    "geometry",
+    "__version__",
+]
+
+
+class _Record:
+    """Attribute access to a result of the library (a dict of its serialised fields)."""
+
+    def __init__(self, fields):
+        self.__dict__.update(fields)
+
+    def to_dict(self):
+        """The fields as a plain dict."""
+        return dict(self.__dict__)
+
+    def __repr__(self):
+        keys = ", ".join(sorted(self.__dict__))
+        return f"<{type(self).__name__} {keys}>"
+
+
+class TrimResult(_Record):
+    """A trim outcome. ``converged`` is False when untrimmable; then ``reason_text`` (the
+    library's sentence), ``reason_code`` and ``reason`` (its details) say why.
+
+    Tabulated models (F-16): the fields of ``aerostab::trim::LevelTrim`` / ``SideslipTrim``
+    (``speed``, ``alpha``, ``beta``, ``phi``, ``theta``, ``rates``, ``controls``, ``power``,
+    ``thrust``, …) plus ``state`` (13-state vector, ``state_names``/``state_units``).
+    Other models: the fields of ``aerostab::trim::general::ModelTrim`` (``state``,
+    ``controls`` as a list in ``controls_info`` order, ``held``, ``mach``, …).
+    """
+
+    def __init__(self, fields):
+        super().__init__(fields)
+        self.converged = fields.get("status") == "trimmed"
+
+    def raise_if_untrimmable(self):
+        """Raises :class:`AerostabError` with the reason when the point is untrimmable."""
+        if not self.converged:
+            raise AerostabError(f"untrimmable: {self.reason_text}")
+        return self
+
+
+class StateSpace(_Record):
+    """x' = A x + B u, y = C x + D u about a trim: numpy ``a``, ``b``, ``c``, ``d``; names and
+    units ``states``/``state_units``, ``inputs``/``input_units``, ``outputs``/``output_units``;
+    ``x0`` the trim state (SI)."""
+
+    def __init__(self, fields):
+        fields = dict(fields)
+        for k in ("a", "b", "c", "d"):
+            fields[k] = _np.array(fields[k], dtype=float)
+        fields["x0"] = _np.array(fields["x0"], dtype=float)
+        super().__init__(fields)
+
+
+class Mode(_Record):
+    """One eigenmode: ``name`` (short_period, phugoid, dutch_roll, roll, spiral, …),
+    ``motion`` ("longitudinal"/"lateral"), ``eigenvalues`` (complex, 1/s), ``eigenvalue``
+    (the first: +Im member of a pair), ``wn`` (rad/s), ``zeta``, ``period_s``,
+    ``time_to_half_s``, ``time_to_double_s``, ``time_constant_s``, ``time_constants_s``,
+    ``stable``. Absent quantities are None."""
+
+    _OPTIONAL = ("wn", "zeta", "period_s", "time_to_half_s", "time_to_double_s",
+                 "time_constant_s", "time_constants_s")
+
+    def __init__(self, fields, motion):
+        fields = dict(fields)
+        for k in self._OPTIONAL:
+            fields.setdefault(k, None)
+        fields["eigenvalues"] = [complex(re, im) for re, im in fields["eigenvalues"]]
+        fields["eigenvalue"] = fields["eigenvalues"][0]
+        fields["motion"] = motion
+        super().__init__(fields)
+
+
+class Modes(_Record):
+    """Modes of a model: ``longitudinal`` and ``lateral`` lists of :class:`Mode` (iterate the
+    object for all), ``stable``, ``least_stable`` and, per motion, ``*_eigenvalues``."""
+
+    def __init__(self, fields):
+        fields = dict(fields)
+        for motion in ("longitudinal", "lateral"):
+            s = fields.pop(motion)
+            fields[motion + "_eigenvalues"] = [complex(re, im) for re, im in s["eigenvalues"]]
+            fields[motion] = [Mode(m, motion) for m in s["modes"]]
+        if "eigenvalues" in fields:
+            fields["eigenvalues"] = [complex(re, im) for re, im in fields["eigenvalues"]]
+        super().__init__(fields)
+
+    def __iter__(self):
+        return iter(self.longitudinal + self.lateral)
+
+    def __len__(self):
+        return len(self.longitudinal) + len(self.lateral)
+
+    def __getitem__(self, name):
+        """The mode called ``name`` (KeyError when absent)."""
+        for m in self:
+            if m.name == name:
+                return m
+        raise KeyError(name)
+
+
+class Linearization(_Record):
+    """A trim and its linearisation: ``trim`` (:class:`TrimResult`), ``stability_model``
+    (paper 000's 8-state [V, α, q, θ, β, r, p, φ] :class:`StateSpace`), ``full_model`` (all
+    states), ``modes`` (:class:`Modes` of the 8-state model). ``a``, ``b``, ``c``, ``d``,
+    ``states``, ``state_units``, ``inputs``, ``input_units`` are the stability model's."""
+
+    def __init__(self, fields):
+        super().__init__({
+            "trim": TrimResult(fields["trim"]),
+            "stability_model": StateSpace(fields["stability_model"]),
+            "full_model": StateSpace(fields["full_model"]),
+            "modes": Modes(fields["modes"]),
+        })
+        for k in ("a", "b", "c", "d", "states", "state_units", "inputs", "input_units"):
+            setattr(self, k, getattr(self.stability_model, k))
+
+
+def _trim_kwargs(speed, altitude, gamma, beta, turn_rate, pull_up_rate, sideslip, alpha, theta,
+                 weight):
+    return dict(speed=speed, altitude=altitude, gamma=gamma, beta=beta, turn_rate=turn_rate,
+                pull_up_rate=pull_up_rate, sideslip=sideslip, alpha=alpha, theta=theta,
+                weight=weight)
+
+
+class Aircraft:
+    """An aircraft: :func:`f16`, :func:`load` (model TOML or JSBSim XML),
+    :func:`linear_model` (linear model file) or :func:`geometry` (geometry TOML / AVL)."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @property
+    def kind(self):
+        """"tabulated", "jsbsim", "linear" or "geometry"."""
+        return self._native.kind
+
+    @property
+    def name(self):
+        """The aircraft's name."""
+        return self._native.name
+
+    @property
+    def xcg(self):
+        """Centre of gravity, fraction of the mean chord (tabulated models; settable)."""
+        return self._native.xcg
+
+    @xcg.setter
+    def xcg(self, value):
+        self._native.xcg = value
+
+    def trim(self, speed=None, altitude=0.0, gamma=0.0, beta=None, turn_rate=0.0,
+             pull_up_rate=0.0, sideslip=False, alpha=None, theta=0.0, weight=None):
+        """Trims the aircraft (SI, radians) and returns a :class:`TrimResult`.
+
+        Level / climbing (``gamma``) / turning (``turn_rate``) / pull-up (``pull_up_rate``)
+        flight at ``speed`` (m/s) and ``altitude`` (m), ``beta`` held when given; or, with
+        ``sideslip=True`` (tabulated models), paper 000's steady straight sideslip at
+        ``alpha``, ``beta``, ``theta`` (and ``weight``, N). An untrimmable point is a result
+        with ``converged`` False and the reason; invalid input raises :class:`AerostabError`.
+        """
+        kw = _trim_kwargs(speed, altitude, gamma, beta, turn_rate, pull_up_rate, sideslip,
+                          alpha, theta, weight)
+        return TrimResult(_json.loads(self._native._trim_json(**kw)))
+
+    def linearize(self, speed=None, altitude=0.0, gamma=0.0, beta=None, turn_rate=0.0,
+                  pull_up_rate=0.0, sideslip=False, alpha=None, theta=0.0, weight=None):
+        """Trims (arguments of :meth:`trim`), then linearises about the trim and returns a
+        :class:`Linearization` (A, B, C, D as numpy arrays, names, units, modes). Raises
+        :class:`AerostabError` when the point is untrimmable."""
+        kw = _trim_kwargs(speed, altitude, gamma, beta, turn_rate, pull_up_rate, sideslip,
+                          alpha, theta, weight)
+        return Linearization(_json.loads(self._native._linearize_json(**kw)))
+
+    linearise = linearize
+
+    def modes(self, mach=None, altitude=None, alpha=None):
+        """Eigenmodes of a linear model file (as ``aerostab modes FILE --json``), or of a
+        geometry's estimated derivatives at ``mach``, ``altitude`` (m) and ``alpha`` (rad;
+        default: level flight). Returns :class:`Modes`."""
+        return Modes(_json.loads(self._native._modes_json(mach=mach, altitude=altitude,
+                                                         alpha=alpha)))
+
+    def __repr__(self):
+        return f"<aerostab.Aircraft {self.name!r} ({self.kind})>"
+
+
+def f16():
+    """The embedded Stevens, Lewis & Johnson F-16 (App. A; NASA TP-1538 data)."""
+    return Aircraft(_Aircraft.f16())
+
+
+def load(path):
+    """A nonlinear model file: aerostab TOML + CSV tables, or a JSBSim XML file (evaluated
+    directly). Errors raise :class:`AerostabError` with the file, line and key."""
+    return Aircraft(_Aircraft.load(str(path)))
+
+
+def linear_model(path):
+    """A linear (stability-derivative) model file, e.g. ``aircraft/boeing747-fc9.toml``."""
+    return Aircraft(_Aircraft.linear_model(str(path)))
+
+
+def geometry(path, method="vlm"):
+    """An aircraft geometry (aerostab geometry TOML or AVL ``.avl``); ``method`` "vlm" or
+    "datcom". Trims estimate the derivatives at each trim's Mach and altitude."""
+    return Aircraft(_Aircraft.geometry(str(path), method))

@@ -1,0 +1,138 @@
+"""Type stubs of the aerostab Python package (SI units and radians throughout)."""
+
+from os import PathLike
+from typing import Any, Dict, Iterator, List, Optional, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+_Path = Union[str, "PathLike[str]"]
+
+class AerostabError(Exception):
+    """An error of the library; the message names the file, line and key when known."""
+
+class _Record:
+    def to_dict(self) -> Dict[str, Any]: ...
+    def __getattr__(self, name: str) -> Any: ...
+
+class TrimResult(_Record):
+    converged: bool
+    status: str  # "trimmed" | "untrimmable"
+    kind: str  # "level" | "sideslip" | "model"
+    aircraft: str
+    iterations: int
+    # untrimmable
+    reason: Dict[str, Any]
+    reason_text: str
+    reason_code: str
+    # trimmed (tabulated: LevelTrim / SideslipTrim fields; other models: ModelTrim fields)
+    state: List[float]
+    state_names: List[str]
+    state_units: List[str]
+    controls: Any
+    residual_norm: float
+    out_of_data: bool
+    def raise_if_untrimmable(self) -> "TrimResult": ...
+
+class StateSpace(_Record):
+    a: npt.NDArray[np.float64]
+    b: npt.NDArray[np.float64]
+    c: npt.NDArray[np.float64]
+    d: npt.NDArray[np.float64]
+    states: List[str]
+    state_units: List[str]
+    inputs: List[str]
+    input_units: List[str]
+    outputs: List[str]
+    output_units: List[str]
+    x0: npt.NDArray[np.float64]
+    out_of_data: bool
+
+class Mode(_Record):
+    name: str
+    motion: str
+    eigenvalues: List[complex]
+    eigenvalue: complex
+    wn: Optional[float]
+    zeta: Optional[float]
+    period_s: Optional[float]
+    time_to_half_s: Optional[float]
+    time_to_double_s: Optional[float]
+    time_constant_s: Optional[float]
+    time_constants_s: Optional[List[float]]
+    stable: bool
+
+class Modes(_Record):
+    longitudinal: List[Mode]
+    lateral: List[Mode]
+    longitudinal_eigenvalues: List[complex]
+    lateral_eigenvalues: List[complex]
+    stable: bool
+    least_stable: Any
+    def __iter__(self) -> Iterator[Mode]: ...
+    def __len__(self) -> int: ...
+    def __getitem__(self, name: str) -> Mode: ...
+
+class Linearization(_Record):
+    trim: TrimResult
+    stability_model: StateSpace
+    full_model: StateSpace
+    modes: Modes
+    a: npt.NDArray[np.float64]
+    b: npt.NDArray[np.float64]
+    c: npt.NDArray[np.float64]
+    d: npt.NDArray[np.float64]
+    states: List[str]
+    state_units: List[str]
+    inputs: List[str]
+    input_units: List[str]
+
+class Aircraft:
+    @property
+    def kind(self) -> str: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def xcg(self) -> Optional[float]: ...
+    @xcg.setter
+    def xcg(self, value: float) -> None: ...
+    def trim(
+        self,
+        speed: Optional[float] = None,
+        altitude: float = 0.0,
+        gamma: float = 0.0,
+        beta: Optional[float] = None,
+        turn_rate: float = 0.0,
+        pull_up_rate: float = 0.0,
+        sideslip: bool = False,
+        alpha: Optional[float] = None,
+        theta: float = 0.0,
+        weight: Optional[float] = None,
+    ) -> TrimResult: ...
+    def linearize(
+        self,
+        speed: Optional[float] = None,
+        altitude: float = 0.0,
+        gamma: float = 0.0,
+        beta: Optional[float] = None,
+        turn_rate: float = 0.0,
+        pull_up_rate: float = 0.0,
+        sideslip: bool = False,
+        alpha: Optional[float] = None,
+        theta: float = 0.0,
+        weight: Optional[float] = None,
+    ) -> Linearization: ...
+    linearise = linearize
+    def modes(
+        self,
+        mach: Optional[float] = None,
+        altitude: Optional[float] = None,
+        alpha: Optional[float] = None,
+    ) -> Modes: ...
+
+def f16() -> Aircraft: ...
+def load(path: _Path) -> Aircraft: ...
+def linear_model(path: _Path) -> Aircraft: ...
+def geometry(path: _Path, method: str = "vlm") -> Aircraft: ...

@@ -1,0 +1,583 @@
+//! Python bindings of the aerostab library (`import aerostab`): the native module
+//! `aerostab._aerostab`, wrapped by the pure-Python package in `python/aerostab`.
+//!
+//! No science here: every method calls the library functions the `aerostab` command calls for
+//! the same aircraft kind (the tabulated F-16 fast path `trim::trim_level` / `trim_sideslip` /
+//! `linearise::linearise`; `trim::general::trim_model` / `linearise::general` for JSBSim files,
+//! linear model files and geometries), and returns the library's results serialised with
+//! serde (SI units, radians). serde_json writes every f64 in its shortest round-trip form, so
+//! the numbers reach Python bit for bit. The GIL is released around every trim, linearisation
+//! and modal analysis.
+
+use aerostab::flight_model::FlightModel;
+use aerostab::geometry::{self, Geometry, Method};
+use aerostab::jsbsim::JsbsimAircraft;
+use aerostab::linear::{DerivativeModel, LinearModel};
+use aerostab::linearise::general::{
+    linearise_full, linearise_stability, to_linearisation, StateSpaceModel,
+};
+use aerostab::linearise::{self, Stability};
+use aerostab::model::Aircraft as Tabulated;
+use aerostab::modes::{self, ModeSet};
+use aerostab::trim::general::{trim_model, ModelTrimOutcome, TrimSpec};
+use aerostab::trim::{
+    trim_level, trim_sideslip, LevelOutcome, LevelSpec, SideslipOutcome, SideslipSpec, Trimmed,
+};
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+pyo3::create_exception!(
+    _aerostab,
+    AerostabError,
+    PyException,
+    "An error of the aerostab library (bad input file, invalid specification, …); the message \
+     is the library's (file, line and key when known)."
+);
+
+type AnyError = Box<dyn std::error::Error + Send + Sync>;
+
+fn py_err(e: impl std::fmt::Display) -> PyErr {
+    AerostabError::new_err(e.to_string())
+}
+
+/// The aircraft kinds of the library, each with the analyses the CLI runs on it.
+#[allow(clippy::large_enum_variant)] // one per Python object
+enum Kind {
+    /// Tabulated S&L-type model (embedded F-16, model TOML + CSV).
+    Tabulated(Tabulated),
+    /// JSBSim XML evaluated directly.
+    Jsbsim(Box<JsbsimAircraft>),
+    /// Linear model file, flown as a stability-derivative model.
+    Linear(Box<LinearModel>, Box<DerivativeModel>),
+    /// Geometry: derivatives estimated at each trim's Mach and altitude.
+    Geometry(Box<Geometry>, Method),
+}
+
+/// Trim request (SI, radians), as given from Python.
+#[derive(Clone, Copy)]
+struct Request {
+    speed: Option<f64>,
+    altitude: f64,
+    gamma: f64,
+    beta: Option<f64>,
+    turn_rate: f64,
+    pull_up_rate: f64,
+    sideslip: bool,
+    alpha: Option<f64>,
+    theta: f64,
+    weight: Option<f64>,
+}
+
+impl Request {
+    fn speed(&self) -> Result<f64, AnyError> {
+        self.speed
+            .ok_or_else(|| "give speed (m/s), or sideslip=True with alpha and beta".into())
+    }
+    fn level(&self) -> Result<LevelSpec, AnyError> {
+        Ok(LevelSpec {
+            speed: self.speed()?,
+            altitude: self.altitude,
+            gamma: self.gamma,
+            beta: self.beta,
+            turn_rate: self.turn_rate,
+            pull_up_rate: self.pull_up_rate,
+            mass: None,
+        })
+    }
+    fn model_spec(&self) -> Result<TrimSpec, AnyError> {
+        if self.sideslip || self.alpha.is_some() || self.weight.is_some() {
+            return Err(
+                "sideslip trims (alpha, theta, weight) are available for tabulated models".into(),
+            );
+        }
+        Ok(TrimSpec {
+            speed: self.speed()?,
+            altitude: self.altitude,
+            gamma: self.gamma,
+            beta: self.beta,
+            turn_rate: self.turn_rate,
+            pull_up_rate: self.pull_up_rate,
+            controls: None,
+        })
+    }
+    fn sideslip_spec(&self) -> Result<SideslipSpec, AnyError> {
+        Ok(SideslipSpec {
+            alpha: self.alpha.ok_or("sideslip=True needs alpha (rad)")?,
+            beta: self.beta.ok_or("sideslip=True needs beta (rad)")?,
+            theta: self.theta,
+            altitude: self.altitude,
+            weight: self.weight,
+        })
+    }
+}
+
+/// A trim of a tabulated model, kept for the linearisation.
+enum TabTrim {
+    Level(LevelOutcome),
+    Sideslip(SideslipOutcome),
+}
+
+fn tab_trim(ac: &Tabulated, r: &Request) -> Result<TabTrim, AnyError> {
+    Ok(if r.sideslip {
+        TabTrim::Sideslip(trim_sideslip(ac, &r.sideslip_spec()?, None))
+    } else {
+        if r.alpha.is_some() || r.weight.is_some() {
+            return Err("alpha, theta and weight belong to sideslip=True trims".into());
+        }
+        TabTrim::Level(trim_level(ac, &r.level()?, None))
+    })
+}
+
+/// The outcome as JSON, with the untrimmable reason's sentence and code.
+fn outcome_json<T: serde::Serialize>(
+    kind: &str,
+    out: &T,
+    reason: Option<&aerostab::trim::Untrimmable>,
+) -> Result<Value, AnyError> {
+    let mut v = serde_json::to_value(out)?;
+    if let Some(o) = v.as_object_mut() {
+        o.insert("kind".into(), json!(kind));
+        if let Some(reason) = reason {
+            o.insert("reason_text".into(), json!(reason.to_string()));
+            o.insert("reason_code".into(), json!(reason.code()));
+        }
+    }
+    Ok(v)
+}
+
+fn tab_trim_json(ac: &Tabulated, t: &TabTrim) -> Result<Value, AnyError> {
+    let (mut v, ss) = match t {
+        TabTrim::Level(o) => match o {
+            LevelOutcome::Trimmed(t) => (outcome_json("level", o, None)?, Some(t.steady_state())),
+            LevelOutcome::Untrimmable { reason, .. } => {
+                (outcome_json("level", o, Some(reason))?, None)
+            }
+        },
+        TabTrim::Sideslip(o) => match o {
+            SideslipOutcome::Trimmed(t) => {
+                (outcome_json("sideslip", o, None)?, Some(t.steady_state()))
+            }
+            SideslipOutcome::Untrimmable { reason, .. } => {
+                (outcome_json("sideslip", o, Some(reason))?, None)
+            }
+        },
+    };
+    if let (Some(o), Some(ss)) = (v.as_object_mut(), ss) {
+        o.insert(
+            "state".into(),
+            json!(ss.state.iter().copied().collect::<Vec<f64>>()),
+        );
+        o.insert("state_names".into(), json!(aerostab::eom::STATE_NAMES));
+        o.insert("state_units".into(), json!(aerostab::eom::STATE_UNITS));
+        o.insert("steady_controls".into(), serde_json::to_value(ss.controls)?);
+        o.insert("xcg".into(), json!(ac.xcg));
+        o.insert("atmosphere".into(), json!(ac.atmosphere.name()));
+    }
+    if let Some(o) = v.as_object_mut() {
+        o.insert("aircraft".into(), json!(ac.name));
+    }
+    Ok(v)
+}
+
+fn model_trim_json<M: FlightModel + ?Sized>(
+    model: &M,
+    out: &ModelTrimOutcome,
+) -> Result<Value, AnyError> {
+    let reason = match out {
+        ModelTrimOutcome::Untrimmable { reason, .. } => Some(reason),
+        ModelTrimOutcome::Trimmed(_) => None,
+    };
+    let mut v = outcome_json("model", out, reason)?;
+    if let Some(o) = v.as_object_mut() {
+        o.insert("aircraft".into(), json!(model.name()));
+        o.insert("source".into(), json!(model.source()));
+        o.insert("state_names".into(), json!(aerostab::dynamics::STATE_NAMES));
+        o.insert("state_units".into(), json!(aerostab::dynamics::STATE_UNITS));
+        o.insert(
+            "controls_info".into(),
+            serde_json::to_value(model.controls())?,
+        );
+        o.insert(
+            "held_states_info".into(),
+            serde_json::to_value(model.held_states())?,
+        );
+        o.insert("validity_notes".into(), json!(model.validity().notes));
+    }
+    Ok(v)
+}
+
+/// Modes of a linearisation in the form of `aerostab linearize --json`
+/// (`modes::identify_coupled` on the eigenvalues' participation shares).
+fn modes_of(st: &Stability) -> Result<Value, AnyError> {
+    let coupled = st.coupled_eigenvalues();
+    let (lon, lat) = modes::identify_coupled(&coupled);
+    let (lon_eigs, lat_eigs) = modes::split_coupled(&coupled);
+    let set = |eigs: Vec<aerostab::eigen::C64>, modes: Vec<modes::Mode>| ModeSet {
+        eigenvalues: eigs.iter().map(|l| [l.re, l.im]).collect(),
+        modes,
+    };
+    Ok(json!({
+        "longitudinal": serde_json::to_value(set(lon_eigs, lon))?,
+        "lateral": serde_json::to_value(set(lat_eigs, lat))?,
+        "eigenvalues": st.eigenvalues.iter().map(|e| [e.re, e.im]).collect::<Vec<_>>(),
+        "stable": st.stable,
+        "max_real": st.max_real,
+        "least_stable": [st.least_stable.re, st.least_stable.im],
+        "critical_mode": st.critical_mode.name(),
+    }))
+}
+
+fn rows<R, C, S>(m: &nalgebra::Matrix<f64, R, C, S>) -> Value
+where
+    R: nalgebra::Dim,
+    C: nalgebra::Dim,
+    S: nalgebra::RawStorage<f64, R, C>,
+{
+    Value::Array(
+        (0..m.nrows())
+            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
+            .collect(),
+    )
+}
+
+fn tab_linearize(ac: &Tabulated, r: &Request) -> Result<Value, AnyError> {
+    let t = tab_trim(ac, r)?;
+    let trim = tab_trim_json(ac, &t)?;
+    let ss = match &t {
+        TabTrim::Level(LevelOutcome::Trimmed(t)) => t.steady_state(),
+        TabTrim::Sideslip(SideslipOutcome::Trimmed(t)) => t.steady_state(),
+        _ => {
+            return Err(format!(
+                "cannot linearise: the point is untrimmable — {}",
+                trim["reason_text"].as_str().unwrap_or("")
+            )
+            .into())
+        }
+    };
+    let lin = linearise::linearise(ac, &ss);
+    let st = linearise::stability(&lin)?;
+    let full = linearise::linearise_full(ac, &ss)?;
+    let eye8 = nalgebra::DMatrix::<f64>::identity(8, 8);
+    let zero84 = nalgebra::DMatrix::<f64>::zeros(8, 4);
+    Ok(json!({
+        "trim": trim,
+        "stability_model": {
+            "a": rows(&lin.a), "b": rows(&lin.b), "c": rows(&eye8), "d": rows(&zero84),
+            "states": lin.state_names, "state_units": aerostab::eom::STATE8_UNITS,
+            "inputs": lin.input_names, "input_units": linearise::INPUT_UNITS,
+            "outputs": lin.state_names, "output_units": aerostab::eom::STATE8_UNITS,
+            "x0": lin.x0.iter().copied().collect::<Vec<f64>>(),
+            "out_of_data": lin.out_of_data,
+        },
+        "full_model": {
+            "a": rows(&full.a), "b": rows(&full.b),
+            "c": rows(&nalgebra::DMatrix::<f64>::identity(13, 13)),
+            "d": rows(&nalgebra::DMatrix::<f64>::zeros(13, 4)),
+            "states": full.state_names, "state_units": aerostab::eom::STATE_UNITS,
+            "inputs": full.input_names, "input_units": linearise::INPUT_UNITS,
+            "outputs": full.state_names, "output_units": aerostab::eom::STATE_UNITS,
+            "x0": ss.state.iter().copied().collect::<Vec<f64>>(),
+            "out_of_data": full.out_of_data,
+        },
+        "modes": modes_of(&st)?,
+    }))
+}
+
+fn state_space(s: &StateSpaceModel) -> Result<Value, AnyError> {
+    let mut v = serde_json::to_value(s)?;
+    if let Some(o) = v.as_object_mut() {
+        for (from, to) in [("state_names", "states"), ("input_names", "inputs")] {
+            if let Some(x) = o.remove(from) {
+                o.insert(to.into(), x);
+            }
+        }
+        if let Some(x) = o.remove("output_names") {
+            o.insert("outputs".into(), x);
+        }
+    }
+    Ok(v)
+}
+
+fn model_linearize<M: FlightModel + ?Sized>(model: &M, r: &Request) -> Result<Value, AnyError> {
+    let out = trim_model(model, &r.model_spec()?, None);
+    let trim = model_trim_json(model, &out)?;
+    let t = match &out {
+        ModelTrimOutcome::Trimmed(t) => t,
+        ModelTrimOutcome::Untrimmable { reason, .. } => {
+            return Err(format!("cannot linearise: the point is untrimmable — {reason}").into())
+        }
+    };
+    let lin8 = linearise_stability(model, t)?;
+    let full = linearise_full(model, t)?;
+    let st = linearise::stability(&to_linearisation(model, &lin8)?)?;
+    Ok(json!({
+        "trim": trim,
+        "stability_model": state_space(&lin8)?,
+        "full_model": state_space(&full)?,
+        "modes": modes_of(&st)?,
+    }))
+}
+
+/// The derivative model of a geometry at the trim's Mach and altitude (the CLI's
+/// `--geometry` path: ISA Mach of the speed, level-flight α of the estimate).
+fn geometry_model(
+    geom: &Geometry,
+    method: Method,
+    r: &Request,
+) -> Result<DerivativeModel, AnyError> {
+    let speed = r.speed()?;
+    let atm = aerostab::atmosphere::isa(r.altitude)?;
+    let mach = atm.mach_from_speed(speed);
+    let (lm, _) =
+        aerostab::wfm::level::geometry_linear_model(geom, mach, r.altitude, None, method)?;
+    Ok(DerivativeModel::new(lm)?)
+}
+
+/// An aircraft: the embedded F-16, a model file (TOML + CSV or JSBSim XML), a linear model
+/// file or a geometry.
+#[pyclass(module = "aerostab._aerostab", name = "Aircraft")]
+struct PyAircraft {
+    kind: Kind,
+}
+
+fn method_of(name: &str) -> PyResult<Method> {
+    match name {
+        "vlm" => Ok(Method::Vlm),
+        "datcom" => Ok(Method::Datcom),
+        other => Err(py_err(format!("method `{other}`: expected vlm or datcom"))),
+    }
+}
+
+#[pymethods]
+impl PyAircraft {
+    /// The embedded Stevens, Lewis & Johnson F-16 (App. A, NASA TP-1538 data).
+    #[staticmethod]
+    fn f16() -> Self {
+        PyAircraft {
+            kind: Kind::Tabulated(Tabulated::f16()),
+        }
+    }
+
+    /// A nonlinear model file: aerostab TOML + CSV tables, or a JSBSim aircraft XML file
+    /// (evaluated directly).
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
+        let kind = py
+            .allow_threads(|| -> Result<Kind, AnyError> {
+                Ok(if aerostab::load::is_jsbsim_file(&path) {
+                    Kind::Jsbsim(Box::new(JsbsimAircraft::load(&path)?))
+                } else {
+                    Kind::Tabulated(aerostab::load::aircraft(&path)?)
+                })
+            })
+            .map_err(py_err)?;
+        Ok(PyAircraft { kind })
+    }
+
+    /// A linear (stability-derivative) model file, e.g. aircraft/boeing747-fc9.toml.
+    #[staticmethod]
+    fn linear_model(path: PathBuf) -> PyResult<Self> {
+        let lm = LinearModel::from_file(&path).map_err(py_err)?;
+        let dm = DerivativeModel::new(lm.clone()).map_err(py_err)?;
+        Ok(PyAircraft {
+            kind: Kind::Linear(Box::new(lm), Box::new(dm)),
+        })
+    }
+
+    /// A geometry (aerostab geometry TOML or AVL `.avl`); `method` "vlm" or "datcom".
+    #[staticmethod]
+    #[pyo3(signature = (path, method = "vlm"))]
+    fn geometry(py: Python<'_>, path: PathBuf, method: &str) -> PyResult<Self> {
+        let m = method_of(method)?;
+        let g = py.allow_threads(|| geometry::read(&path)).map_err(py_err)?;
+        Ok(PyAircraft {
+            kind: Kind::Geometry(Box::new(g), m),
+        })
+    }
+
+    /// "tabulated", "jsbsim", "linear" or "geometry".
+    #[getter]
+    fn kind(&self) -> &'static str {
+        match self.kind {
+            Kind::Tabulated(_) => "tabulated",
+            Kind::Jsbsim(_) => "jsbsim",
+            Kind::Linear(..) => "linear",
+            Kind::Geometry(..) => "geometry",
+        }
+    }
+
+    /// The aircraft's name.
+    #[getter]
+    fn name(&self) -> String {
+        match &self.kind {
+            Kind::Tabulated(a) => a.name.clone(),
+            Kind::Jsbsim(j) => j.name().to_string(),
+            Kind::Linear(_, d) => d.name().to_string(),
+            Kind::Geometry(g, _) => g.name.clone(),
+        }
+    }
+
+    /// Centre of gravity, fraction of the mean chord (tabulated models; settable).
+    #[getter]
+    fn xcg(&self) -> Option<f64> {
+        match &self.kind {
+            Kind::Tabulated(a) => Some(a.xcg),
+            _ => None,
+        }
+    }
+
+    #[setter]
+    fn set_xcg(&mut self, x: f64) -> PyResult<()> {
+        match &mut self.kind {
+            Kind::Tabulated(a) if x.is_finite() && (-1.0..=2.0).contains(&x) => {
+                a.xcg = x;
+                Ok(())
+            }
+            Kind::Tabulated(_) => Err(py_err(format!(
+                "xcg {x}: expected a fraction of the chord (e.g. 0.30)"
+            ))),
+            _ => Err(py_err(
+                "xcg applies to tabulated models; a JSBSim file, linear model or geometry gives its own c.g.",
+            )),
+        }
+    }
+
+    /// Trim (JSON text of the library's outcome; the Python wrapper parses it).
+    #[pyo3(signature = (speed=None, altitude=0.0, gamma=0.0, beta=None, turn_rate=0.0,
+        pull_up_rate=0.0, sideslip=false, alpha=None, theta=0.0, weight=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn _trim_json(
+        &self,
+        py: Python<'_>,
+        speed: Option<f64>,
+        altitude: f64,
+        gamma: f64,
+        beta: Option<f64>,
+        turn_rate: f64,
+        pull_up_rate: f64,
+        sideslip: bool,
+        alpha: Option<f64>,
+        theta: f64,
+        weight: Option<f64>,
+    ) -> PyResult<String> {
+        let r = Request {
+            speed,
+            altitude,
+            gamma,
+            beta,
+            turn_rate,
+            pull_up_rate,
+            sideslip,
+            alpha,
+            theta,
+            weight,
+        };
+        py.allow_threads(|| -> Result<String, AnyError> {
+            let v = match &self.kind {
+                Kind::Tabulated(ac) => tab_trim_json(ac, &tab_trim(ac, &r)?)?,
+                Kind::Jsbsim(m) => {
+                    model_trim_json(&**m, &trim_model(&**m, &r.model_spec()?, None))?
+                }
+                Kind::Linear(_, m) => {
+                    model_trim_json(&**m, &trim_model(&**m, &r.model_spec()?, None))?
+                }
+                Kind::Geometry(g, method) => {
+                    let m = geometry_model(g, *method, &r)?;
+                    model_trim_json(&m, &trim_model(&m, &r.model_spec()?, None))?
+                }
+            };
+            Ok(serde_json::to_string(&v)?)
+        })
+        .map_err(py_err)
+    }
+
+    /// Trim, then linearise (JSON text; the Python wrapper parses it).
+    #[pyo3(signature = (speed=None, altitude=0.0, gamma=0.0, beta=None, turn_rate=0.0,
+        pull_up_rate=0.0, sideslip=false, alpha=None, theta=0.0, weight=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn _linearize_json(
+        &self,
+        py: Python<'_>,
+        speed: Option<f64>,
+        altitude: f64,
+        gamma: f64,
+        beta: Option<f64>,
+        turn_rate: f64,
+        pull_up_rate: f64,
+        sideslip: bool,
+        alpha: Option<f64>,
+        theta: f64,
+        weight: Option<f64>,
+    ) -> PyResult<String> {
+        let r = Request {
+            speed,
+            altitude,
+            gamma,
+            beta,
+            turn_rate,
+            pull_up_rate,
+            sideslip,
+            alpha,
+            theta,
+            weight,
+        };
+        py.allow_threads(|| -> Result<String, AnyError> {
+            let v = match &self.kind {
+                Kind::Tabulated(ac) => tab_linearize(ac, &r)?,
+                Kind::Jsbsim(m) => model_linearize(&**m, &r)?,
+                Kind::Linear(_, m) => model_linearize(&**m, &r)?,
+                Kind::Geometry(g, method) => {
+                    let m = geometry_model(g, *method, &r)?;
+                    model_linearize(&m, &r)?
+                }
+            };
+            Ok(serde_json::to_string(&v)?)
+        })
+        .map_err(py_err)
+    }
+
+    /// Modes of a linear model file (`modes::analyse`, as `aerostab modes --json`), or of a
+    /// geometry's derivatives at `mach`, `altitude` (m) and `alpha` (rad; default level flight).
+    #[pyo3(signature = (mach=None, altitude=None, alpha=None))]
+    fn _modes_json(
+        &self,
+        py: Python<'_>,
+        mach: Option<f64>,
+        altitude: Option<f64>,
+        alpha: Option<f64>,
+    ) -> PyResult<String> {
+        py.allow_threads(|| -> Result<String, AnyError> {
+            let report = match &self.kind {
+                Kind::Linear(lm, _) => modes::analyse(lm)?,
+                Kind::Geometry(g, method) => {
+                    let (Some(mach), Some(h)) = (mach, altitude) else {
+                        return Err("modes of a geometry need mach and altitude (m)".into());
+                    };
+                    let (lm, _) =
+                        aerostab::wfm::level::geometry_linear_model(g, mach, h, alpha, *method)?;
+                    modes::analyse(&lm)?
+                }
+                _ => {
+                    return Err("modes() analyses a linear model file or a geometry; for a nonlinear model use linearize(...).modes".into())
+                }
+            };
+            Ok(serde_json::to_string(&report)?)
+        })
+        .map_err(py_err)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<aerostab.Aircraft {} ({})>", self.name(), self.kind())
+    }
+}
+
+/// The native module.
+#[pymodule]
+fn _aerostab(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyAircraft>()?;
+    m.add("AerostabError", m.py().get_type::<AerostabError>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
