@@ -222,3 +222,42 @@ def test_errors_carry_the_library_message(tmp_path):
         aerostab.linear_model(bad)
     with pytest.raises(aerostab.AerostabError, match="xcg"):
         aerostab.f16().xcg = 7.0
+
+
+def test_f16_sideslip_trim_bit_for_bit():
+    """Paper 000's steady straight sideslip (as `aerostab trim --sideslip`)."""
+    ref = cli("trim", "--json", "--sideslip", "--alpha", "10", "--beta", "5", "--theta", "0",
+              "--altitude", "3000")
+    t = aerostab.f16().trim(sideslip=True, alpha=10 * RAD_PER_DEG, beta=5 * RAD_PER_DEG,
+                            theta=0.0, altitude=3000.0)
+    assert t.converged and ref["kind"] == "sideslip"
+    x = t.state
+    assert ref["speed"] == x[0] == t.speed
+    for k, i in [("alpha_deg", 1), ("beta_deg", 2), ("phi_deg", 3), ("theta_deg", 4)]:
+        assert ref[k] == deg(x[i]), k
+    for s in ("elevator", "aileron", "rudder"):
+        assert ref[s + "_deg"] == deg(t.steady_controls[s]), s
+    for k in ("throttle", "power_pct", "thrust", "thrust_coefficient", "weight_coefficient",
+              "weight", "thrust_below_idle", "thrust_exceeds_max", "iterations",
+              "residual_norm"):
+        mine = t.power if k == "power_pct" else getattr(t, k)
+        assert ref[k] == mine, k
+
+
+def test_geometry_trim_bit_for_bit():
+    """A geometry flown as linear aerodynamics (generic trim_model path, as
+    `aerostab trim --geometry FILE`)."""
+    path = ROOT / "aircraft" / "hawker800xp.toml"
+    ref = cli("trim", "--json", "--geometry", str(path), "--speed", "130", "--altitude", "3000")
+    ref = ref["trim"]
+    t = aerostab.geometry(path).trim(speed=130.0, altitude=3000.0)
+    assert t.converged and ref["converged"]
+    x = t.state
+    assert ref["speed"] == x[0] and ref["altitude"] == x[11]
+    for k, i in [("alpha_deg", 1), ("beta_deg", 2), ("phi_deg", 3), ("theta_deg", 4)]:
+        assert ref[k] == deg(x[i]), k
+    assert ref["mach"] == t.mach and ref["dynamic_pressure_pa"] == t.dynamic_pressure
+    assert ref["thrust"] == t.thrust and ref["residual_norm"] == t.residual_norm
+    for info, value in zip(t.controls_info, t.controls):
+        r = ref["controls"][info["name"]]
+        assert r["value"] == (deg(value) if info["unit"] == "rad" else value), info["name"]
