@@ -568,6 +568,88 @@ impl PyAircraft {
         .map_err(py_err)
     }
 
+    /// α–β stability envelope of a tabulated model (the F-16 path of `aerostab envelope`:
+    /// `envelope::nonlinear::NonlinearSolver` run by `envelope::run`, controls trimmed), written
+    /// to `out_dir` (envelope.csv, summary.json; maps when `maps`). `alpha`, `beta`: grid axes
+    /// in degrees as `FROM:TO:STEP` or one value; `altitude` m; `theta` rad; `weight` N.
+    /// `progress(points)` is called from the worker threads (with the GIL taken) after each
+    /// row, with the number of points that row finished. Returns the JSON text of the run report (counts, timing, files).
+    #[pyo3(signature = (out_dir, alpha="0:45:0.5", beta="0:20:0.5", altitude=3000.0, theta=0.0,
+        weight=None, sas_static_margin=None, threads=0, maps=false, progress=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn _envelope_json(
+        &self,
+        py: Python<'_>,
+        out_dir: PathBuf,
+        alpha: &str,
+        beta: &str,
+        altitude: f64,
+        theta: f64,
+        weight: Option<f64>,
+        sas_static_margin: Option<f64>,
+        threads: usize,
+        maps: bool,
+        progress: Option<Py<PyAny>>,
+    ) -> PyResult<String> {
+        use aerostab::envelope::nonlinear::{ControlMode, NonlinearOptions, NonlinearSolver};
+        use aerostab::envelope::{self, Axis, Grid, RunSpec, SweepOptions};
+        let Kind::Tabulated(ac) = &self.kind else {
+            return Err(py_err(
+                "envelope() is available for tabulated models (the F-16, model TOML) so far",
+            ));
+        };
+        let grid = Grid {
+            alpha: Axis::parse("alpha", alpha).map_err(py_err)?,
+            beta: Axis::parse("beta", beta).map_err(py_err)?,
+        };
+        let opts = NonlinearOptions {
+            theta,
+            altitude,
+            weight,
+            controls: ControlMode::Trimmed,
+            criteria: aerostab::criteria::CriteriaOptions {
+                sas_static_margin,
+                ..Default::default()
+            },
+        };
+        let callback = |n: u64| {
+            if let Some(cb) = &progress {
+                Python::with_gil(|py| {
+                    if let Err(e) = cb.call1(py, (n,)) {
+                        e.print(py);
+                    }
+                });
+            }
+        };
+        py.allow_threads(|| -> Result<String, AnyError> {
+            let solver = NonlinearSolver::new(ac, opts)?;
+            let spec = RunSpec {
+                out_dir,
+                conditions: format!(
+                    "{}, h = {altitude:.0} m, θ = {}°, W = {:.1} kN, xcg = {:.2} MAC",
+                    ac.name,
+                    theta.to_degrees(),
+                    solver.weight() / 1000.0,
+                    ac.xcg
+                ),
+                model: json!({"name": ac.name, "source": ac.source, "xcg_cbar": ac.xcg,
+                    "weight_n": solver.weight()}),
+                options: json!({"alpha_deg": alpha, "beta_deg": beta, "altitude_m": altitude,
+                    "theta_rad": theta, "weight_n": weight,
+                    "sas_static_margin": sas_static_margin, "threads": threads,
+                    "interface": "python"}),
+                sweep: SweepOptions {
+                    threads,
+                    ..Default::default()
+                },
+                maps,
+            };
+            let report = envelope::run(&solver, &grid, &spec, &callback)?;
+            Ok(serde_json::to_string(&report)?)
+        })
+        .map_err(py_err)
+    }
+
     fn __repr__(&self) -> String {
         format!("<aerostab.Aircraft {} ({})>", self.name(), self.kind())
     }

@@ -261,3 +261,29 @@ def test_geometry_trim_bit_for_bit():
     for info, value in zip(t.controls_info, t.controls):
         r = ref["controls"][info["name"]]
         assert r["value"] == (deg(value) if info["unit"] == "rad" else value), info["name"]
+
+
+# --- the README envelope (as `aerostab envelope --sas-static-margin 0.10`) -------------------
+
+def test_readme_envelope_counts_and_csv_identical(tmp_path):
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    p = subprocess.run(cli_command() + ["envelope", "--sas-static-margin", "0.10", "--no-maps",
+                                        "--out", str(cli_dir)],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    ref = json.loads((cli_dir / "summary.json").read_text())
+    done = []
+    r = aerostab.f16().envelope(py_dir, sas_static_margin=0.10, progress=done.append)
+    assert r.counts == ref["counts"]
+    c = r.counts
+    # README's summary: 3731 points, trimmed 1742, untrimmable 1989, eigenvalue 1083/659,
+    # Kalviste 1403/339, Cn_beta_dyn 1635/107
+    assert (c["points"], c["trimmed"], c["untrimmable"]["control_limit"]) == (3731, 1742, 1989)
+    assert (c["eigen"]["stable"], c["eigen"]["unstable"]) == (1083, 659)
+    assert (c["kalviste"]["stable"], c["kalviste"]["unstable"]) == (1403, 339)
+    assert (c["cn_beta_dyn"]["stable"], c["cn_beta_dyn"]["unstable"]) == (1635, 107)
+    assert (cli_dir / "envelope.csv").read_bytes() == (py_dir / "envelope.csv").read_bytes()
+    assert sum(done) == 3731
+    cols = r.columns()
+    assert len(cols["alpha_deg"]) == 3731 and cols["alpha_deg"].dtype == float
+    print(f"python envelope: {r.points_per_second:.0f} points/s on {r.threads} threads")

@@ -28,6 +28,7 @@ __all__ = [
     "StateSpace",
     "Linearization",
     "TrimResult",
+    "EnvelopeResult",
     "f16",
     "load",
     "linear_model",
@@ -151,6 +152,39 @@ class Linearization(_Record):
             setattr(self, k, getattr(self.stability_model, k))
 
 
+class EnvelopeResult(_Record):
+    """The run report of an envelope: ``counts`` (points, trimmed, untrimmable by reason,
+    per-method stable/unstable, agreement), ``sweep_seconds``, ``points_per_second``,
+    ``threads``, ``files``. :meth:`columns` reads ``envelope.csv`` as numpy columns."""
+
+    def csv_path(self):
+        """The path of ``envelope.csv``."""
+        return next(f for f in self.files if str(f).endswith("envelope.csv"))
+
+    def columns(self):
+        """``envelope.csv`` as a dict of numpy arrays (float where the column is numeric,
+        empty cells NaN; str otherwise). Units: ``summary.json``'s ``columns``."""
+        import csv
+
+        with open(self.csv_path(), newline="") as f:
+            rows = list(csv.reader(f))
+        header, body = rows[0], rows[1:]
+        out = {}
+        for j, name in enumerate(header):
+            col = [r[j] if j < len(r) else "" for r in body]
+            try:
+                out[name] = _np.array([float(x) if x != "" else _np.nan for x in col])
+            except ValueError:
+                out[name] = _np.array(col, dtype=str)
+        return out
+
+    def to_pandas(self):
+        """``envelope.csv`` as a pandas DataFrame (needs pandas)."""
+        import pandas as pd
+
+        return pd.read_csv(self.csv_path())
+
+
 def _trim_kwargs(speed, altitude, gamma, beta, turn_rate, pull_up_rate, sideslip, alpha, theta,
                  weight):
     return dict(speed=speed, altitude=altitude, gamma=gamma, beta=beta, turn_rate=turn_rate,
@@ -215,6 +249,38 @@ class Aircraft:
         default: level flight). Returns :class:`Modes`."""
         return Modes(_json.loads(self._native._modes_json(mach=mach, altitude=altitude,
                                                          alpha=alpha)))
+
+    def envelope(self, out_dir, alpha="0:45:0.5", beta="0:20:0.5", altitude=3000.0, theta=0.0,
+                 weight=None, sas_static_margin=None, threads=0, maps=False, progress=None):
+        """α–β stability envelope (tabulated models; ``aerostab envelope``'s F-16 path),
+        written to ``out_dir`` (``envelope.csv``, ``summary.json``, maps when ``maps``).
+
+        ``alpha``, ``beta``: grid axes in degrees, ``"FROM:TO:STEP"`` or one value (as the
+        CLI); ``altitude`` m, ``theta`` rad, ``weight`` N, ``sas_static_margin`` (fraction of
+        c̄). ``progress``: a callable receiving the number of points just finished (one call
+        per α row, from the worker threads), or True for a tqdm bar when tqdm is installed. The GIL is released
+        during the sweep. Returns an :class:`EnvelopeResult`."""
+        cb = progress
+        bar = None
+        if progress is True:
+            try:
+                from tqdm import tqdm
+            except ImportError:
+                cb = None
+            else:
+                bar = tqdm(unit="points")
+
+                def cb(n, _bar=bar):
+                    _bar.update(n)
+        try:
+            text = self._native._envelope_json(
+                str(out_dir), alpha=alpha, beta=beta, altitude=altitude, theta=theta,
+                weight=weight, sas_static_margin=sas_static_margin, threads=threads, maps=maps,
+                progress=cb)
+        finally:
+            if bar is not None:
+                bar.close()
+        return EnvelopeResult(_json.loads(text))
 
     def __repr__(self):
         return f"<aerostab.Aircraft {self.name!r} ({self.kind})>"

@@ -1,7 +1,7 @@
 """Type stubs of the aerostab Python package (SI units and radians throughout)."""
 
 from os import PathLike
-from typing import Any, Dict, Iterator, List, Optional, Union
+from typing import Any, Callable, Dict, Iterator, List, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -89,6 +89,18 @@ class Linearization(_Record):
     inputs: List[str]
     input_units: List[str]
 
+class EnvelopeResult(_Record):
+    counts: Dict[str, Any]
+    sweep_seconds: float
+    maps_seconds: float
+    total_seconds: float
+    points_per_second: float
+    threads: int
+    files: List[str]
+    def csv_path(self) -> str: ...
+    def columns(self) -> Dict[str, npt.NDArray[Any]]: ...
+    def to_pandas(self) -> Any: ...
+
 class Aircraft:
     @property
     def kind(self) -> str: ...
@@ -131,6 +143,19 @@ class Aircraft:
         altitude: Optional[float] = None,
         alpha: Optional[float] = None,
     ) -> Modes: ...
+    def envelope(
+        self,
+        out_dir: _Path,
+        alpha: str = "0:45:0.5",
+        beta: str = "0:20:0.5",
+        altitude: float = 3000.0,
+        theta: float = 0.0,
+        weight: Optional[float] = None,
+        sas_static_margin: Optional[float] = None,
+        threads: int = 0,
+        maps: bool = False,
+        progress: Union[None, bool, Callable[[int], Any]] = None,
+    ) -> EnvelopeResult: ...
 
 def f16() -> Aircraft: ...
 def load(path: _Path) -> Aircraft: ...
