@@ -287,3 +287,41 @@ def test_readme_envelope_counts_and_csv_identical(tmp_path):
     cols = r.columns()
     assert len(cols["alpha_deg"]) == 3731 and cols["alpha_deg"].dtype == float
     print(f"python envelope: {r.points_per_second:.0f} points/s on {r.threads} threads")
+
+
+# --- a JSBSim file evaluated directly (generic trim_model / linearise path) -------------------
+
+def jsbsim_aircraft_dir():
+    try:
+        import jsbsim
+    except ImportError:
+        if os.environ.get("AEROSTAB_REQUIRE_PYREF") == "1":
+            raise
+        pytest.skip("the jsbsim package (its aircraft files) is not installed")
+    return pathlib.Path(jsbsim.get_default_root_dir()) / "aircraft"
+
+
+def test_jsbsim_c172x_trim_and_linearize_bit_for_bit():
+    path = jsbsim_aircraft_dir() / "c172x" / "c172x.xml"
+    args = ["--model", str(path), "--speed", "180", "--altitude", "4000", "--units", "imperial"]
+    ref = cli("linearize", "--json", *args)
+    ac = aerostab.load(path)
+    assert ac.kind == "jsbsim"
+    lin = ac.linearize(speed=180 * M_PER_FT, altitude=4000 * M_PER_FT)
+    t, rt = lin.trim, ref["trim"]
+    assert t.converged and rt["converged"]
+    for k, i in [("alpha_deg", 1), ("beta_deg", 2), ("phi_deg", 3), ("theta_deg", 4)]:
+        assert rt[k] == deg(t.state[i]), k
+    for info, value in zip(t.controls_info, t.controls):
+        r = rt["controls"][info["name"]]
+        assert r["value"] == (deg(value) if info["unit"] == "rad" else value), info["name"]
+    for which in ("stability_model", "full_model"):
+        mine, theirs = getattr(lin, which), ref[which]
+        assert mine.states == theirs["states"] and mine.inputs == theirs["inputs"]
+        assert mine.state_units == theirs["state_units"]
+        for m in ("a", "b", "c", "d"):
+            assert np.array_equal(getattr(mine, m), np.array(theirs[m], dtype=float)), (which, m)
+    assert [[e.real, e.imag] for e in lin.modes.eigenvalues] == ref["eigenvalues"]
+    sp = lin.modes["short_period"]
+    print(f"c172x short period wn {sp.wn:.5f} zeta {sp.zeta:.4f} (JSBSim: 6.50080, 0.6768)")
+    assert abs(sp.wn / 6.50080 - 1) < 0.02
