@@ -55,6 +55,10 @@ impl Default for SweepOptions {
     }
 }
 
+/// Most worker threads a sweep starts (a sweep is CPU-bound: more threads than cores only add
+/// overhead; 10,000 threads took over a minute to start).
+pub const MAX_THREADS: usize = 256;
+
 impl SweepOptions {
     /// Number of threads actually used.
     pub fn effective_threads(&self) -> usize {
@@ -79,6 +83,12 @@ pub fn sweep<S: PointSolver>(
 ) -> Result<()> {
     use rayon::prelude::*;
     let threads = opts.effective_threads();
+    if threads > MAX_THREADS {
+        return Err(Error::invalid(
+            "threads",
+            format!("{threads} worker threads is more than the limit of {MAX_THREADS} (0 = one per core)"),
+        ));
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -580,6 +580,17 @@ pub fn trim_sideslip(
         };
     }
     let speed = (2.0 * weight / (air.density * ac.geometry.area * cw)).sqrt(); // eq. 12
+    if !(speed.is_finite() && speed > 0.0) {
+        // e.g. a weight of 1e308 N: eq. 12 overflows; never a "trimmed" point with speed inf.
+        return SideslipOutcome::Untrimmable {
+            reason: Untrimmable::InvalidSpec {
+                message: format!(
+                    "eq. 12 gives the speed {speed:e} m/s (weight {weight:e} N, C_W {cw:.4}): not a finite positive speed"
+                ),
+            },
+            iterations,
+        };
+    }
     let ct = -c.cx + cw * spec.theta.sin(); // eq. 11
     let qbar_s = 0.5 * air.density * speed * speed * ac.geometry.area;
     let thrust = ct * qbar_s;
@@ -989,7 +1000,8 @@ pub fn trim_level(ac: &Aircraft, spec: &LevelSpec, warm_start: Option<&LevelTrim
         }
     }
     let residual_norm = r.norm();
-    if r.amax() > 1e-8 {
+    // A NaN anywhere (e.g. --speed 1e-300: the accelerations overflow) is never "converged".
+    if r.iter().any(|x| !x.is_finite()) || r.amax() > 1e-8 {
         // Stuck at a bound? Name the control.
         let names = [
             (0, Surface::Throttle, 1.0),
