@@ -224,3 +224,61 @@ fn geometry_modes_need_a_flight_condition() {
         "{stderr}"
     );
 }
+
+/// `--hq-class III --hq-category B` on the 747 FC9 (cruise, Class III, Category B): MIL-F-8785C
+/// levels applied by hand to the CR-2144 modes (see `aerostab::handling` tests,
+/// `boeing_747_fc9_cruise`): short period 1, phugoid 1, Dutch roll 3 (ζωn 0.033 < 0.05), roll 2
+/// (T 1.78 s), spiral 1 (convergent). Without the flags the JSON has no `hq` fields.
+#[test]
+fn hq_levels_for_the_747_cruise() {
+    let out = aerostab(&[
+        "modes",
+        "aircraft/boeing747-fc9.toml",
+        "--hq-class",
+        "III",
+        "--hq-category",
+        "B",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let lvl = |axis: &str, name: &str| {
+        let m = v[axis]["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["name"] == name)
+            .unwrap()
+            .clone();
+        assert_eq!(m["hq_level"], m["hq"]["level"]);
+        m["hq_level"].as_u64().unwrap()
+    };
+    assert_eq!(lvl("longitudinal", "short_period"), 1);
+    assert_eq!(lvl("longitudinal", "phugoid"), 1);
+    assert_eq!(lvl("lateral", "dutch_roll"), 3);
+    assert_eq!(lvl("lateral", "roll"), 2);
+    assert_eq!(lvl("lateral", "spiral"), 1);
+    let dr = v["lateral"]["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["name"] == "dutch_roll")
+        .unwrap();
+    assert_eq!(dr["hq"]["decided_by"][0], "zeta_wn_rad_s");
+    assert_eq!(dr["hq"]["worse_than_level_3"], false);
+    let plain = aerostab(&["modes", "aircraft/boeing747-fc9.toml", "--json"]);
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("hq"));
+    let text = aerostab(&[
+        "modes",
+        "aircraft/boeing747-fc9.toml",
+        "--hq-class",
+        "III",
+        "--hq-category",
+        "B",
+    ]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains("level"));
+}

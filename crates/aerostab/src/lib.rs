@@ -11,7 +11,7 @@
 //! | equations of motion | [`eom`] |
 //! | trim | [`trim`] |
 //! | linearisation | [`linearise`] |
-//! | analysis | [`eigen`], [`continuation`] (equilibrium branches, folds, Hopf points), [`modes`], [`criteria`] (Kalviste, Cn_β,dyn), [`wfm`] (weight functions), [`envelope`] (α–β sweep), [`simulate`] |
+//! | analysis | [`eigen`], [`continuation`] (equilibrium branches, folds, Hopf points), [`modes`], [`handling`] (MIL-F-8785C levels), [`criteria`] (Kalviste, Cn_β,dyn), [`wfm`] (weight functions), [`envelope`] (α–β sweep), [`simulate`] |
 //! | report | [`plot`] |
 //!
 //! SI units are used inside the library; angles are radians. Degrees and imperial units
@@ -29,6 +29,7 @@ pub mod eom;
 pub mod error;
 pub mod flight_model;
 pub mod geometry;
+pub mod handling;
 pub mod jsbsim;
 pub mod linear;
 pub mod linearise;

@@ -1,9 +1,10 @@
-//! `aerostab modes FILE [--json] [--plot FILE.svg|.png]`: eigenmodes of a linear
+//! `aerostab modes FILE [--json] [--plot FILE.svg|.png] [--hq-class C --hq-category K]`: eigenmodes of a linear
 //! stability-derivative model file (format: docs/linear-model-file.md), or of the derivatives
 //! estimated from a geometry: `aerostab modes --geometry FILE --mach M --altitude H [--alpha DEG]`.
 
 use super::CmdResult;
 use crate::values::{self, Quantity};
+use aerostab::handling::{AircraftClass, Category};
 use aerostab::linear::LinearModel;
 use aerostab::modes::{self, plot::ModesPlot, Mode, ModeSet, ModesReport};
 use std::fmt::Write as _;
@@ -39,6 +40,12 @@ pub struct Args {
     /// Also draw the eigenvalues in the complex plane, labelled by mode (.svg or .png).
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     pub plot: Option<PathBuf>,
+    /// MIL-F-8785C airplane Class for handling-quality levels: I, II-L, II-C, III or IV.
+    #[arg(long, requires = "hq_category", value_parser = aerostab::handling::AircraftClass::parse)]
+    pub hq_class: Option<aerostab::handling::AircraftClass>,
+    /// MIL-F-8785C Flight Phase Category for handling-quality levels: A, B or C.
+    #[arg(long, requires = "hq_class", value_parser = aerostab::handling::Category::parse)]
+    pub hq_category: Option<aerostab::handling::Category>,
 }
 
 /// Reads the model, analyses it and prints the table or the JSON; optionally writes the plot.
@@ -52,10 +59,17 @@ pub fn run(args: &Args) -> CmdResult {
     for w in &report.warnings {
         eprintln!("warning: {}: {w}", origin.display());
     }
+    let hq = args.hq_class.zip(args.hq_category);
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        match hq {
+            Some((c, k)) => println!(
+                "{}",
+                serde_json::to_string(&aerostab::handling::assess_report(&report, c, k))?
+            ),
+            None => println!("{}", serde_json::to_string(&report)?),
+        }
     } else {
-        print!("{}", table(&model, &report));
+        print!("{}", table(&model, &report, hq));
     }
     if let Some(p) = &args.plot {
         aerostab::plot::save(&ModesPlot { report: &report }, p)?;
@@ -110,12 +124,34 @@ fn eig_text(m: &Mode) -> String {
     }
 }
 
-fn set_table(out: &mut String, title: &str, set: &ModeSet) {
+/// The handling-quality column of a mode: its MIL-F-8785C Level, `>3` when worse than Level 3,
+/// `-` where no criterion applies.
+fn hq_text(m: &Mode, hq: Option<(AircraftClass, Category)>) -> String {
+    let Some((c, k)) = hq else {
+        return String::new();
+    };
+    let level = match aerostab::handling::assess_mode(m, c, k) {
+        Some(a) if a.worse_than_level_3 => ">3".to_string(),
+        Some(a) => a.level.to_string(),
+        None => "-".into(),
+    };
+    format!("  {level:>5}")
+}
+
+fn set_table(out: &mut String, title: &str, set: &ModeSet, hq: Option<(AircraftClass, Category)>) {
     let _ = writeln!(out, "\n{title}");
     let _ = writeln!(
         out,
-        "  {:<24} {:<24} {:>10} {:>8} {:>10} {:>9} {:>9} {:>9}  stable",
-        "mode", "eigenvalue (1/s)", "ωn (rad/s)", "ζ", "period (s)", "t½ (s)", "t×2 (s)", "T (s)"
+        "  {:<24} {:<24} {:>10} {:>8} {:>10} {:>9} {:>9} {:>9}  stable{}",
+        "mode",
+        "eigenvalue (1/s)",
+        "ωn (rad/s)",
+        "ζ",
+        "period (s)",
+        "t½ (s)",
+        "t×2 (s)",
+        "T (s)",
+        if hq.is_some() { "  level" } else { "" }
     );
     for m in &set.modes {
         let t = match (&m.time_constant_s, &m.time_constants_s) {
@@ -129,8 +165,8 @@ fn set_table(out: &mut String, title: &str, set: &ModeSet) {
         };
         let _ = writeln!(
             out,
-            "  {:<24} {:<24} {:>10} {:>8} {:>10} {:>9} {:>9} {:>9}  {}",
-            m.name,
+            "  {:<24} {:<24} {:>10} {:>8} {:>10} {:>9} {:>9} {:>9}  {:<6}{}",
+            m.name.as_str(),
             eig_text(m),
             opt(m.wn, 4),
             opt(m.zeta, 4),
@@ -138,12 +174,13 @@ fn set_table(out: &mut String, title: &str, set: &ModeSet) {
             opt(m.time_to_half_s, 2),
             opt(m.time_to_double_s, 2),
             t,
-            if m.stable { "yes" } else { "NO" }
+            if m.stable { "yes" } else { "NO" },
+            hq_text(m, hq)
         );
     }
 }
 
-fn table(model: &LinearModel, r: &ModesReport) -> String {
+fn table(model: &LinearModel, r: &ModesReport, hq: Option<(AircraftClass, Category)>) -> String {
     let f = &model.flight;
     let mut out = String::new();
     let _ = writeln!(out, "{}", r.model);
@@ -163,12 +200,22 @@ fn table(model: &LinearModel, r: &ModesReport) -> String {
         &mut out,
         "Longitudinal modes (stability axes, x = [u/V, α, q, θ])",
         &r.longitudinal,
+        hq,
     );
     set_table(
         &mut out,
         "Lateral-directional modes (stability axes, x = [β, p, r, φ])",
         &r.lateral,
+        hq,
     );
+    if let Some((c, k)) = hq {
+        let _ = writeln!(
+            out,
+            "\nlevel: MIL-F-8785C Level for Class {}, Category {} (>3: worse than Level 3; -: no criterion)",
+            c.name(),
+            k.name()
+        );
+    }
     let _ = writeln!(
         out,
         "\nVerdict: {} (least stable mode: {})",

@@ -1,0 +1,736 @@
+//! Handling-quality levels of the aircraft modes after MIL-F-8785C (5 Nov 1980): short-period
+//! damping (§3.2.2.1.2), phugoid (§3.2.1.2), Dutch roll ζ, ζωn, ωn (§3.3.1.1), roll-mode time
+//! constant (§3.3.1.2) and spiral time to double (§3.3.1.3).
+//!
+//! The limits live in one embedded data file, `data/mil_f_8785c.toml`, which cites the paragraph
+//! and table of each limit and says where its sources disagree and what it follows. A mode's Level
+//! is the worst Level over its criteria: a criterion's Level is the best Level (1, 2, 3) whose
+//! limits the value meets. Metrics of an eigenvalue λ = σ + iω: ωn = |λ|, ζ = −σ/ωn; a split pair
+//! of real roots r1, r2 with r1 r2 > 0: ωn = √(r1 r2), ζ = −(r1 + r2)/(2ωn) (as in
+//! [`crate::modes`]); time constant of a real root T = 1/|r|; time to double ln 2/σ.
+
+use crate::eigen::C64;
+use crate::modes::{Mode, ModeKind, ModeSet, ModesReport};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Airplane Class of MIL-F-8785C §1.3 (II split into land-based II-L and carrier-based II-C,
+/// §1.3.1.1, where the tables distinguish them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum AircraftClass {
+    /// Small, light airplanes.
+    #[serde(rename = "I")]
+    I,
+    /// Medium weight, low-to-medium manoeuvrability, land-based.
+    #[serde(rename = "II-L")]
+    IIL,
+    /// Medium weight, low-to-medium manoeuvrability, carrier-based.
+    #[serde(rename = "II-C")]
+    IIC,
+    /// Large, heavy, low-to-medium manoeuvrability.
+    #[serde(rename = "III")]
+    III,
+    /// High manoeuvrability.
+    #[serde(rename = "IV")]
+    IV,
+}
+
+impl AircraftClass {
+    /// The specification's name (`I`, `II-L`, `II-C`, `III`, `IV`).
+    pub fn name(self) -> &'static str {
+        match self {
+            AircraftClass::I => "I",
+            AircraftClass::IIL => "II-L",
+            AircraftClass::IIC => "II-C",
+            AircraftClass::III => "III",
+            AircraftClass::IV => "IV",
+        }
+    }
+
+    /// Parses `I`, `II-L`, `II-C`, `III`, `IV` (case-insensitive). A bare `II` is refused: the
+    /// Category C limits differ between land- and carrier-based Class II airplanes.
+    pub fn parse(s: &str) -> Result<AircraftClass, String> {
+        match s.to_ascii_uppercase().as_str() {
+            "I" | "1" => Ok(AircraftClass::I),
+            "II-L" | "IIL" => Ok(AircraftClass::IIL),
+            "II-C" | "IIC" => Ok(AircraftClass::IIC),
+            "III" | "3" => Ok(AircraftClass::III),
+            "IV" | "4" => Ok(AircraftClass::IV),
+            "II" | "2" => Err("class II: give II-L (land-based) or II-C (carrier-based); \
+                 MIL-F-8785C's Category C limits differ between them"
+                .into()),
+            _ => Err(format!(
+                "aircraft class `{s}`: expected I, II-L, II-C, III or IV"
+            )),
+        }
+    }
+}
+
+/// Flight Phase Category of MIL-F-8785C §1.5: A (non-terminal, rapid manoeuvring or precision
+/// tracking), B (non-terminal, gradual manoeuvres: climb, cruise, descent), C (terminal:
+/// take-off, approach, landing).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Category {
+    /// Category A.
+    A,
+    /// Category B.
+    B,
+    /// Category C.
+    C,
+}
+
+impl Category {
+    /// The letter.
+    pub fn name(self) -> &'static str {
+        match self {
+            Category::A => "A",
+            Category::B => "B",
+            Category::C => "C",
+        }
+    }
+
+    /// Parses `A`, `B` or `C` (case-insensitive).
+    pub fn parse(s: &str) -> Result<Category, String> {
+        match s.to_ascii_uppercase().as_str() {
+            "A" => Ok(Category::A),
+            "B" => Ok(Category::B),
+            "C" => Ok(Category::C),
+            _ => Err(format!("flight-phase category `{s}`: expected A, B or C")),
+        }
+    }
+}
+
+/// The limits of one Level on one quantity (`None`: no limit on that side, or no requirement).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Limit {
+    /// Lower limit (the value must be ≥ it).
+    pub min: Option<f64>,
+    /// Upper limit (the value must be ≤ it).
+    pub max: Option<f64>,
+}
+
+/// One criterion of a mode: the value, the limits of Levels 1–3, and the best Level it meets.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Criterion {
+    /// Quantity: `zeta`, `wn_rad_s`, `zeta_wn_rad_s`, `time_constant_s` or `time_to_double_s`.
+    pub quantity: &'static str,
+    /// Its value; `None` where it is undefined (e.g. no time to double for a convergent root,
+    /// no ζ for a real pair of opposite signs).
+    pub value: Option<f64>,
+    /// Limits of Level 1, 2 and 3 (in that order).
+    pub limits: [Limit; 3],
+    /// Best Level met by this criterion; `None`: worse than Level 3.
+    pub level: Option<u8>,
+    /// Paragraph and table of MIL-F-8785C.
+    pub source: &'static str,
+    /// Remark on how the limit was applied (e.g. the Class III ζ cap), when there is one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+/// The handling-quality assessment of one mode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Assessment {
+    /// The mode.
+    pub mode: ModeKind,
+    /// Level 1, 2 or 3 (3 also when the mode is worse than Level 3: see `worse_than_level_3`).
+    pub level: u8,
+    /// The mode meets not even the Level 3 limits.
+    pub worse_than_level_3: bool,
+    /// Airplane Class used.
+    pub class: AircraftClass,
+    /// Flight Phase Category used.
+    pub category: Category,
+    /// Quantities whose Level decided the mode's Level (the worst ones).
+    pub decided_by: Vec<&'static str>,
+    /// Every criterion applied.
+    pub criteria: Vec<Criterion>,
+}
+
+// ---------------------------------------------------------------- the data file
+
+const DATA: &str = include_str!("../data/mil_f_8785c.toml");
+
+#[derive(Deserialize)]
+struct Tables {
+    short_period: ShortPeriod,
+    phugoid: Phugoid,
+    dutch_roll: DutchRoll,
+    roll: Roll,
+    spiral: Spiral,
+}
+#[derive(Deserialize)]
+struct ShortPeriod {
+    rows: Vec<SpRow>,
+}
+#[derive(Deserialize)]
+struct SpRow {
+    categories: Vec<String>,
+    zeta_min: [f64; 3],
+    zeta_max: [f64; 3],
+}
+#[derive(Deserialize)]
+struct Phugoid {
+    zeta_min_level1: f64,
+    zeta_min_level2: f64,
+    t2_min_level3_s: f64,
+}
+#[derive(Deserialize)]
+struct DutchRoll {
+    class_iii_zeta_cap: f64,
+    rows: Vec<DrRow>,
+}
+#[derive(Deserialize)]
+struct DrRow {
+    level: u8,
+    categories: Vec<String>,
+    classes: Vec<String>,
+    #[serde(default)]
+    flight_phases: Vec<String>,
+    zeta_min: f64,
+    zeta_wn_min: Option<f64>,
+    wn_min: f64,
+}
+#[derive(Deserialize)]
+struct Roll {
+    rows: Vec<RollRow>,
+}
+#[derive(Deserialize)]
+struct RollRow {
+    categories: Vec<String>,
+    classes: Vec<String>,
+    tr_max_s: [f64; 3],
+}
+#[derive(Deserialize)]
+struct Spiral {
+    rows: Vec<SpiralRow>,
+}
+#[derive(Deserialize)]
+struct SpiralRow {
+    categories: Vec<String>,
+    t2_min_s: [f64; 3],
+}
+
+fn tables() -> Option<&'static Tables> {
+    static T: OnceLock<Option<Tables>> = OnceLock::new();
+    T.get_or_init(|| toml::from_str(DATA).ok()).as_ref()
+}
+
+fn has(list: &[String], s: &str) -> bool {
+    list.iter().any(|x| x == s)
+}
+
+const SRC_SP: &str = "MIL-F-8785C §3.2.2.1.2, Table IV";
+const SRC_PH: &str = "MIL-F-8785C §3.2.1.2";
+const SRC_DR: &str = "MIL-F-8785C §3.3.1.1, Table VI";
+const SRC_ROLL: &str = "MIL-F-8785C §3.3.1.2, Table VII";
+const SRC_SPIRAL: &str = "MIL-F-8785C §3.3.1.3, Table VIII";
+
+fn meets(v: f64, l: &Limit) -> bool {
+    l.min.is_none_or(|m| v >= m) && l.max.is_none_or(|m| v <= m)
+}
+
+/// Best Level whose limits `value` meets (a Level with no limit at all is met).
+fn best_level(value: Option<f64>, limits: &[Limit; 3]) -> Option<u8> {
+    (1u8..=3).find(|&i| {
+        let l = &limits[usize::from(i - 1)];
+        match value {
+            Some(v) => meets(v, l),
+            None => l.min.is_none() && l.max.is_none(),
+        }
+    })
+}
+
+fn lim(min: Option<f64>, max: Option<f64>) -> Limit {
+    Limit {
+        min,
+        max: max.filter(|m| m.is_finite()),
+    }
+}
+
+const NONE: Limit = Limit {
+    min: None,
+    max: None,
+};
+
+fn criterion(
+    quantity: &'static str,
+    value: Option<f64>,
+    limits: [Limit; 3],
+    source: &'static str,
+) -> Criterion {
+    Criterion {
+        quantity,
+        value,
+        level: best_level(value, &limits),
+        limits,
+        source,
+        note: None,
+    }
+}
+
+/// ζ, ωn and the largest real part of an oscillatory mode given as a conjugate pair or a split
+/// pair of real roots; ζ, ωn `None` for a real pair of opposite signs.
+fn oscillation(eigs: &[C64]) -> Option<(Option<f64>, Option<f64>, f64)> {
+    let max_re = eigs.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max);
+    match eigs {
+        [l] | [l, _] if l.im != 0.0 => {
+            let wn = l.norm();
+            Some((Some(-l.re / wn), Some(wn), max_re))
+        }
+        [a, b] => {
+            let p = a.re * b.re;
+            if p > 0.0 {
+                let wn = p.sqrt();
+                Some((Some(-(a.re + b.re) / (2.0 * wn)), Some(wn), max_re))
+            } else {
+                Some((None, None, max_re))
+            }
+        }
+        _ => None,
+    }
+}
+
+/// The MIL-F-8785C Level of mode `mode` with eigenvalues `eigs` (1/s: a conjugate pair — either
+/// member or both —, a split pair of real roots, or one real root) for an airplane of Class
+/// `class` in Flight Phase Category `category`. `None` where no criterion applies (the
+/// roll–spiral oscillation and unnamed modes, a wrong number of roots, or no limit for the
+/// Class and Category).
+///
+/// Short period: ζ in Table IV's band. Phugoid: ζ ≥ 0.04 (Level 1), ≥ 0 (2), else time to
+/// double ≥ 55 s (3). Dutch roll: ζ ≥ ζmin, ωn ≥ ωn,min and ζωn ≥ (ζωn)min, the last waived for
+/// Class III when ζ ≥ 0.7 (Table VI footnote). Roll: T = 1/|r| ≤ Tmax of a convergent root.
+/// Spiral: a convergent root meets every Level, a divergent one needs ln 2/r ≥ T2,min.
+pub fn hq_level(
+    mode: ModeKind,
+    eigs: &[C64],
+    class: AircraftClass,
+    category: Category,
+) -> Option<Assessment> {
+    let t = tables()?;
+    let cat = category.name();
+    let cls = class.name();
+    let criteria = match mode {
+        ModeKind::ShortPeriod => {
+            let (zeta, _, _) = oscillation(eigs)?;
+            let row = t
+                .short_period
+                .rows
+                .iter()
+                .find(|r| has(&r.categories, cat))?;
+            let l = |i: usize| lim(Some(row.zeta_min[i]), Some(row.zeta_max[i]));
+            vec![criterion("zeta", zeta, [l(0), l(1), l(2)], SRC_SP)]
+        }
+        ModeKind::Phugoid => {
+            let (zeta, _, max_re) = oscillation(eigs)?;
+            let p = &t.phugoid;
+            let t2 = (max_re > 0.0).then(|| std::f64::consts::LN_2 / max_re);
+            // ζ is the Level 1 and 2 criterion; the time to double only rescues Level 3.
+            let z = criterion(
+                "zeta",
+                zeta,
+                [
+                    lim(Some(p.zeta_min_level1), None),
+                    lim(Some(p.zeta_min_level2), None),
+                    lim(Some(f64::INFINITY), None),
+                ],
+                SRC_PH,
+            );
+            let mut z = z;
+            z.limits[2] = NONE;
+            z.level = match zeta {
+                Some(v) if v >= p.zeta_min_level1 => Some(1),
+                Some(v) if v >= p.zeta_min_level2 => Some(2),
+                _ => None,
+            };
+            let t2c = Criterion {
+                quantity: "time_to_double_s",
+                value: t2,
+                limits: [NONE, NONE, lim(Some(p.t2_min_level3_s), None)],
+                level: match t2 {
+                    None => Some(1),
+                    Some(v) if v >= p.t2_min_level3_s => Some(3),
+                    Some(_) => None,
+                },
+                source: SRC_PH,
+                note: None,
+            };
+            // Level 3 is met by T2 ≥ 55 s even where ζ < 0: the mode's Level is the better of
+            // the ζ Level and the T2 rescue.
+            let level = z
+                .level
+                .or(if t2c.level == Some(3) { Some(3) } else { None });
+            return Some(finish(mode, class, category, level, vec![z, t2c], "zeta"));
+        }
+        ModeKind::DutchRoll => {
+            let (zeta, wn, _) = oscillation(eigs)?;
+            let row = |level: u8| {
+                t.dutch_roll.rows.iter().find(|r| {
+                    r.level == level
+                        && r.flight_phases.is_empty()
+                        && has(&r.categories, cat)
+                        && has(&r.classes, cls)
+                })
+            };
+            let rows = [row(1)?, row(2)?, row(3)?];
+            let zwn = zeta.zip(wn).map(|(z, w)| z * w);
+            let mut zc = criterion(
+                "zeta",
+                zeta,
+                rows.map(|r| lim(Some(r.zeta_min), None)),
+                SRC_DR,
+            );
+            let wc = criterion(
+                "wn_rad_s",
+                wn,
+                rows.map(|r| lim(Some(r.wn_min), None)),
+                SRC_DR,
+            );
+            let mut zw = criterion(
+                "zeta_wn_rad_s",
+                zwn,
+                rows.map(|r| lim(r.zeta_wn_min, None)),
+                SRC_DR,
+            );
+            // Table VI footnote: for Class III a ζ of 0.7 is the most required, so ζ ≥ 0.7
+            // meets the ζωn minimum of every Level.
+            let cap = t.dutch_roll.class_iii_zeta_cap;
+            if class == AircraftClass::III && zeta.is_some_and(|z| z >= cap) {
+                zw.level = Some(1);
+                zw.note = Some(format!("waived: Class III with zeta >= {cap}"));
+            }
+            zc.note = None;
+            vec![zc, wc, zw]
+        }
+        ModeKind::Roll => {
+            let [r] = eigs else { return None };
+            let row = t
+                .roll
+                .rows
+                .iter()
+                .find(|x| has(&x.categories, cat) && has(&x.classes, cls))?;
+            let tc = (r.re < 0.0).then(|| 1.0 / r.re.abs());
+            let l = |i: usize| lim(Some(0.0), Some(row.tr_max_s[i]));
+            vec![criterion(
+                "time_constant_s",
+                tc,
+                [l(0), l(1), l(2)],
+                SRC_ROLL,
+            )]
+        }
+        ModeKind::Spiral => {
+            let [r] = eigs else { return None };
+            let row = t.spiral.rows.iter().find(|x| has(&x.categories, cat))?;
+            let t2 = (r.re > 0.0).then(|| std::f64::consts::LN_2 / r.re);
+            let l = |i: usize| lim(Some(row.t2_min_s[i]), None);
+            let mut c = criterion("time_to_double_s", t2, [l(0), l(1), l(2)], SRC_SPIRAL);
+            if t2.is_none() {
+                c.level = Some(1);
+                c.note = Some("convergent (or neutral) spiral: no divergence to time".into());
+            }
+            vec![c]
+        }
+        ModeKind::RollSpiralOscillation | ModeKind::LongitudinalOther | ModeKind::LateralOther => {
+            return None
+        }
+    };
+    let worst = criteria
+        .iter()
+        .map(|c| c.level)
+        .try_fold(1u8, |acc, l| l.map(|l| acc.max(l)));
+    Some(finish(mode, class, category, worst, criteria, ""))
+}
+
+/// Builds the assessment from the mode's Level (`None`: worse than Level 3); `decided_by` are
+/// the criteria at that Level (or, when `prefer` names one and none is at that Level, it).
+fn finish(
+    mode: ModeKind,
+    class: AircraftClass,
+    category: Category,
+    level: Option<u8>,
+    criteria: Vec<Criterion>,
+    prefer: &'static str,
+) -> Assessment {
+    let mut decided_by: Vec<&'static str> = criteria
+        .iter()
+        .filter(|c| c.level == level)
+        .map(|c| c.quantity)
+        .collect();
+    if decided_by.is_empty() && !prefer.is_empty() {
+        decided_by.push(prefer);
+    }
+    Assessment {
+        mode,
+        level: level.unwrap_or(3),
+        worse_than_level_3: level.is_none(),
+        class,
+        category,
+        decided_by,
+        criteria,
+    }
+}
+
+/// [`hq_level`] of an identified [`Mode`] (its eigenvalues as stored: a pair, a split pair or
+/// one real root).
+pub fn assess_mode(mode: &Mode, class: AircraftClass, category: Category) -> Option<Assessment> {
+    let eigs: Vec<C64> = mode
+        .eigenvalues
+        .iter()
+        .map(|e| C64::new(e[0], e[1]))
+        .collect();
+    hq_level(mode.name, &eigs, class, category)
+}
+
+/// A mode with its handling-quality Level, serialised as the [`Mode`] plus `hq_level` (1, 2, 3 or
+/// null where no criterion applies) and `hq` (the [`Assessment`], or null).
+#[derive(Debug, Clone, Serialize)]
+pub struct AssessedMode<'a> {
+    /// The mode, its fields flattened.
+    #[serde(flatten)]
+    pub mode: &'a Mode,
+    /// Level 1, 2 or 3; `None` where no criterion applies.
+    pub hq_level: Option<u8>,
+    /// The criterion values and limits that decided it.
+    pub hq: Option<Assessment>,
+}
+
+/// A mode set with its modes assessed (same shape as [`crate::modes::ModeSet`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct AssessedSet<'a> {
+    /// All eigenvalues as [re, im], 1/s.
+    pub eigenvalues: &'a [[f64; 2]],
+    /// The modes with their Levels.
+    pub modes: Vec<AssessedMode<'a>>,
+}
+
+/// A [`ModesReport`] with every mode assessed: the report's JSON shape plus `hq_class`,
+/// `hq_category`, and `hq_level` / `hq` on each mode.
+#[derive(Debug, Clone, Serialize)]
+pub struct AssessedReport<'a> {
+    /// Model name.
+    pub model: &'a str,
+    /// Every eigenvalue has a negative real part.
+    pub stable: bool,
+    /// Name of the least stable mode.
+    pub least_stable: &'a str,
+    /// Airplane Class used.
+    pub hq_class: AircraftClass,
+    /// Flight Phase Category used.
+    pub hq_category: Category,
+    /// Longitudinal set.
+    pub longitudinal: AssessedSet<'a>,
+    /// Lateral-directional set.
+    pub lateral: AssessedSet<'a>,
+    /// Model warnings (omitted when empty).
+    #[serde(skip_serializing_if = "<[String]>::is_empty")]
+    pub warnings: &'a [String],
+}
+
+/// Assesses every mode of `report` for `class` and `category` ([`assess_mode`]).
+pub fn assess_report(
+    report: &ModesReport,
+    class: AircraftClass,
+    category: Category,
+) -> AssessedReport<'_> {
+    AssessedReport {
+        model: &report.model,
+        stable: report.stable,
+        least_stable: &report.least_stable,
+        hq_class: class,
+        hq_category: category,
+        longitudinal: assess_set(&report.longitudinal, class, category),
+        lateral: assess_set(&report.lateral, class, category),
+        warnings: &report.warnings,
+    }
+}
+
+/// Assesses every mode of `set`.
+pub fn assess_set(set: &ModeSet, class: AircraftClass, category: Category) -> AssessedSet<'_> {
+    AssessedSet {
+        eigenvalues: &set.eigenvalues,
+        modes: set
+            .modes
+            .iter()
+            .map(|m| {
+                let hq = assess_mode(m, class, category);
+                AssessedMode {
+                    mode: m,
+                    hq_level: hq.as_ref().map(|a| a.level),
+                    hq,
+                }
+            })
+            .collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pair(zeta: f64, wn: f64) -> [C64; 2] {
+        let s = -zeta * wn;
+        let w = wn * (1.0 - zeta * zeta).sqrt();
+        [C64::new(s, w), C64::new(s, -w)]
+    }
+
+    fn level(m: ModeKind, e: &[C64], c: AircraftClass, k: Category) -> (u8, bool) {
+        let a = hq_level(m, e, c, k).expect("a criterion applies");
+        (a.level, a.worse_than_level_3)
+    }
+
+    #[test]
+    fn data_file_parses() {
+        assert!(tables().is_some(), "data/mil_f_8785c.toml does not parse");
+    }
+
+    /// Table IV boundaries, Category B: 0.30 / 0.20 / 0.15 (limits inclusive, "at least").
+    #[test]
+    fn short_period_boundaries() {
+        use AircraftClass::III;
+        use Category::*;
+        let sp = ModeKind::ShortPeriod;
+        assert_eq!(level(sp, &pair(0.30, 2.0), III, B), (1, false));
+        assert_eq!(level(sp, &pair(0.2999, 2.0), III, B), (2, false));
+        assert_eq!(level(sp, &pair(0.1999, 2.0), III, B), (3, false));
+        assert_eq!(level(sp, &pair(0.1499, 2.0), III, B), (3, true));
+        // Categories A and C: 0.35–1.30 Level 1
+        assert_eq!(level(sp, &pair(0.35, 2.0), III, A), (1, false));
+        assert_eq!(level(sp, &pair(0.34, 2.0), III, C), (2, false));
+        // overdamped split roots: ζ = 1.5 > 1.30 (Cat A) → Level 2; ζ > 2 → Level 3
+        let split = |z: f64| {
+            let d = (z * z - 1.0).sqrt();
+            [C64::new(-z + d, 0.0), C64::new(-z - d, 0.0)]
+        };
+        assert_eq!(level(sp, &split(1.5), III, A), (2, false));
+        assert_eq!(level(sp, &split(2.5), III, A), (3, false));
+        // statically unstable (real roots of opposite sign): worse than Level 3
+        let e = [C64::new(0.3, 0.0), C64::new(-2.0, 0.0)];
+        assert_eq!(level(sp, &e, III, A), (3, true));
+    }
+
+    /// §3.2.1.2: ζ ≥ 0.04 Level 1, ≥ 0 Level 2, T2 ≥ 55 s Level 3.
+    #[test]
+    fn phugoid_boundaries() {
+        use AircraftClass::III;
+        use Category::B;
+        let ph = ModeKind::Phugoid;
+        assert_eq!(level(ph, &pair(0.04, 0.07), III, B), (1, false));
+        assert_eq!(level(ph, &pair(0.0399, 0.07), III, B), (2, false));
+        assert_eq!(level(ph, &pair(0.0, 0.07), III, B), (2, false));
+        // divergent: σ = ln 2 / T2
+        let div = |t2: f64| [C64::new(std::f64::consts::LN_2 / t2, 0.07)];
+        assert_eq!(level(ph, &div(55.0), III, B), (3, false));
+        assert_eq!(level(ph, &div(54.9), III, B), (3, true));
+    }
+
+    /// Table VI rows for Level 1 and the Level 2 / 3 rows.
+    #[test]
+    fn dutch_roll_boundaries() {
+        use AircraftClass::*;
+        use Category::*;
+        let dr = ModeKind::DutchRoll;
+        // Cat B, Level 1: ζ 0.08, ζωn 0.15, ωn 0.4 → at ωn 2: ζ 0.08 gives ζωn 0.16
+        assert_eq!(level(dr, &pair(0.08, 2.0), III, B), (1, false));
+        assert_eq!(level(dr, &pair(0.0799, 2.0), III, B), (2, false));
+        // ζωn decides: ζ 0.1 at ωn 1.0 → 0.10 < 0.15 → Level 2
+        let a = hq_level(dr, &pair(0.1, 1.0), III, B).unwrap();
+        assert_eq!((a.level, a.decided_by.clone()), (2, vec!["zeta_wn_rad_s"]));
+        // Class III footnote: ζ ≥ 0.7 waives ζωn (ωn 0.45 → ζωn 0.315 < 0.35, Cat A)
+        assert_eq!(level(dr, &pair(0.7, 0.45), III, A), (1, false));
+        assert_eq!(level(dr, &pair(0.7, 0.45), II_L(), A).0, 2);
+        // ωn minimum: Class I Cat A needs 1.0 rad/s for Level 1
+        assert_eq!(level(dr, &pair(0.5, 0.99), I, A), (2, false));
+        assert_eq!(level(dr, &pair(0.5, 1.0001), I, A), (1, false));
+        // Cat C, II-L: ζωn 0.10 (the value followed, see the data file)
+        assert_eq!(level(dr, &pair(0.1, 1.0), IIL, C), (1, false));
+        assert_eq!(level(dr, &pair(0.1, 1.0), IIC, C), (2, false));
+        // Level 2 → 3 at ζωn 0.05, ζ 0.02; worse than 3 below ωn 0.4 or ζ < 0
+        assert_eq!(level(dr, &pair(0.05, 1.0), III, B), (2, false));
+        assert_eq!(level(dr, &pair(0.0499, 1.0), III, B), (3, false));
+        assert_eq!(level(dr, &pair(0.3, 0.39), III, B), (3, true));
+        assert_eq!(level(dr, &pair(-0.01, 1.0), III, B), (3, true));
+    }
+
+    #[allow(non_snake_case)]
+    fn II_L() -> AircraftClass {
+        AircraftClass::IIL
+    }
+
+    /// Table VII: Cat B 1.4 / 3.0 / 10 s; Cat A Class IV 1.0 / 1.4 / 10 s.
+    #[test]
+    fn roll_boundaries() {
+        use AircraftClass::*;
+        use Category::*;
+        let r = |t: f64| [C64::new(-1.0 / t, 0.0)];
+        let roll = ModeKind::Roll;
+        assert_eq!(level(roll, &r(1.4), III, B), (1, false));
+        assert_eq!(level(roll, &r(1.41), III, B), (2, false));
+        assert_eq!(level(roll, &r(3.01), III, B), (3, false));
+        assert_eq!(level(roll, &r(10.01), III, B), (3, true));
+        assert_eq!(level(roll, &r(1.2), IV, A), (2, false));
+        assert_eq!(level(roll, &[C64::new(0.1, 0.0)], IV, A), (3, true));
+    }
+
+    /// Table VIII: Cat B 20 / 8 / 4 s, Cat A and C 12 / 8 / 4 s, every Class.
+    #[test]
+    fn spiral_boundaries() {
+        use AircraftClass::*;
+        use Category::*;
+        let d = |t2: f64| [C64::new(std::f64::consts::LN_2 / t2, 0.0)];
+        let sp = ModeKind::Spiral;
+        assert_eq!(level(sp, &d(20.0), III, B), (1, false));
+        assert_eq!(level(sp, &d(19.9), III, B), (2, false));
+        assert_eq!(level(sp, &d(12.0), III, A), (1, false));
+        assert_eq!(level(sp, &d(12.0), I, C), (1, false));
+        assert_eq!(level(sp, &d(7.9), III, C), (3, false));
+        assert_eq!(level(sp, &d(3.9), III, C), (3, true));
+        assert_eq!(level(sp, &[C64::new(-0.01, 0.0)], III, B), (1, false));
+    }
+
+    #[test]
+    fn no_criterion_gives_none() {
+        let e = pair(0.3, 0.5);
+        for m in [
+            ModeKind::RollSpiralOscillation,
+            ModeKind::LateralOther,
+            ModeKind::LongitudinalOther,
+        ] {
+            assert!(hq_level(m, &e, AircraftClass::III, Category::B).is_none());
+        }
+        assert!(hq_level(ModeKind::Roll, &e, AircraftClass::III, Category::B).is_none());
+        assert!(AircraftClass::parse("II").is_err());
+        assert_eq!(AircraftClass::parse("ii-c"), Ok(AircraftClass::IIC));
+    }
+
+    /// Boeing 747-100 FC9 (40,000 ft, M 0.8), bare airframe, NASA CR-2144 (Heffley & Jewell 1972)
+    /// Tables IX-5 / IX-9 modal values, Class III, Category B (cruise). Expected levels are
+    /// MIL-F-8785C applied by hand (no published level assessment of this case was at hand):
+    /// - short period ζ 0.387 ≥ 0.30 (Table IV, Cat B) → Level 1;
+    /// - phugoid ζ ≈ 0.048 ≥ 0.04 (§3.2.1.2) → Level 1;
+    /// - Dutch roll ζ 0.035, ωn 0.947: ζ < 0.08 fails Level 1; ζωn 0.033 < 0.05 fails Level 2;
+    ///   ζ ≥ 0 and ωn ≥ 0.4 → **Level 3** (Table VI), not Level 2;
+    /// - roll 1/T 0.562 → T 1.78 s: > 1.4, ≤ 3.0 (Table VII, Cat B) → Level 2;
+    /// - spiral convergent (λ ≈ −0.0073) → Level 1 (Table VIII).
+    ///
+    /// The margins are wide (ζωn 0.033 vs 0.05, T 1.78 vs 1.4/3.0), so the 1 % tolerance of the
+    /// CR-2144 readings cannot change a level.
+    #[test]
+    fn boeing_747_fc9_cruise() {
+        use AircraftClass::III;
+        use Category::B;
+        assert_eq!(
+            level(ModeKind::ShortPeriod, &pair(0.387, 0.964), III, B).0,
+            1
+        );
+        assert_eq!(level(ModeKind::Phugoid, &pair(0.048, 0.067), III, B).0, 1);
+        assert_eq!(
+            level(ModeKind::DutchRoll, &pair(0.035, 0.947), III, B),
+            (3, false)
+        );
+        assert_eq!(level(ModeKind::Roll, &[C64::new(-0.562, 0.0)], III, B).0, 2);
+        assert_eq!(
+            level(ModeKind::Spiral, &[C64::new(-0.0073, 0.0)], III, B).0,
+            1
+        );
+    }
+}
