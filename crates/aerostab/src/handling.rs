@@ -325,23 +325,22 @@ pub fn hq_level(
             let (zeta, _, max_re) = oscillation(eigs)?;
             let p = &t.phugoid;
             let t2 = (max_re > 0.0).then(|| std::f64::consts::LN_2 / max_re);
-            // ζ is the Level 1 and 2 criterion; the time to double only rescues Level 3.
-            let z = criterion(
-                "zeta",
-                zeta,
-                [
+            // ζ decides Levels 1 and 2 (no ζ limit at Level 3: there the time to double does).
+            let z = Criterion {
+                quantity: "zeta",
+                value: zeta,
+                limits: [
                     lim(Some(p.zeta_min_level1), None),
                     lim(Some(p.zeta_min_level2), None),
-                    lim(Some(f64::INFINITY), None),
+                    NONE,
                 ],
-                SRC_PH,
-            );
-            let mut z = z;
-            z.limits[2] = NONE;
-            z.level = match zeta {
-                Some(v) if v >= p.zeta_min_level1 => Some(1),
-                Some(v) if v >= p.zeta_min_level2 => Some(2),
-                _ => None,
+                level: match zeta {
+                    Some(v) if v >= p.zeta_min_level1 => Some(1),
+                    Some(v) if v >= p.zeta_min_level2 => Some(2),
+                    _ => None,
+                },
+                source: SRC_PH,
+                note: None,
             };
             let t2c = Criterion {
                 quantity: "time_to_double_s",
@@ -360,7 +359,13 @@ pub fn hq_level(
             let level = z
                 .level
                 .or(if t2c.level == Some(3) { Some(3) } else { None });
-            return Some(finish(mode, class, category, level, vec![z, t2c], "zeta"));
+            let mut a = finish(mode, class, category, level, vec![z, t2c], "zeta");
+            a.decided_by = match level {
+                Some(1 | 2) => vec!["zeta"],
+                Some(_) => vec!["time_to_double_s"],
+                None => vec!["zeta", "time_to_double_s"],
+            };
+            return Some(a);
         }
         ModeKind::DutchRoll => {
             let (zeta, wn, _) = oscillation(eigs)?;
@@ -374,7 +379,7 @@ pub fn hq_level(
             };
             let rows = [row(1)?, row(2)?, row(3)?];
             let zwn = zeta.zip(wn).map(|(z, w)| z * w);
-            let mut zc = criterion(
+            let zc = criterion(
                 "zeta",
                 zeta,
                 rows.map(|r| lim(Some(r.zeta_min), None)),
@@ -399,7 +404,6 @@ pub fn hq_level(
                 zw.level = Some(1);
                 zw.note = Some(format!("waived: Class III with zeta >= {cap}"));
             }
-            zc.note = None;
             vec![zc, wc, zw]
         }
         ModeKind::Roll => {
@@ -620,6 +624,8 @@ mod tests {
         // divergent: σ = ln 2 / T2
         let div = |t2: f64| [C64::new(std::f64::consts::LN_2 / t2, 0.07)];
         assert_eq!(level(ph, &div(55.0), III, B), (3, false));
+        let a = hq_level(ph, &div(55.0), III, B).unwrap();
+        assert_eq!(a.decided_by, ["time_to_double_s"]);
         assert_eq!(level(ph, &div(54.9), III, B), (3, true));
     }
 
