@@ -163,8 +163,7 @@ fn set_table(out: &mut String, title: &str, set: &ModeSet, hq: Option<(AircraftC
                 .join("/"),
             _ => "-".into(),
         };
-        let _ = writeln!(
-            out,
+        let line = format!(
             "  {:<24} {:<24} {:>10} {:>8} {:>10} {:>9} {:>9} {:>9}  {:<6}{}",
             m.name.as_str(),
             eig_text(m),
@@ -177,6 +176,7 @@ fn set_table(out: &mut String, title: &str, set: &ModeSet, hq: Option<(AircraftC
             if m.stable { "yes" } else { "NO" },
             hq_text(m, hq)
         );
+        let _ = writeln!(out, "{}", line.trim_end());
     }
 }
 
