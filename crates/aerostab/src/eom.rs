@@ -32,32 +32,10 @@ pub const STATE_NAMES: [&str; 13] = [
 pub const STATE_UNITS: [&str; 13] = [
     "m/s", "rad", "rad", "rad", "rad", "rad", "rad/s", "rad/s", "rad/s", "m", "m", "m", "%",
 ];
-/// Index constants into the 13-state vector.
+/// Index constants into the 13-state vector: the 12 rigid-body states of
+/// [`crate::dynamics::ix`] (same order) followed by the engine power.
 pub mod ix {
-    /// True airspeed V, m/s.
-    pub const V: usize = 0;
-    /// Angle of attack, rad.
-    pub const ALPHA: usize = 1;
-    /// Sideslip, rad.
-    pub const BETA: usize = 2;
-    /// Bank angle, rad.
-    pub const PHI: usize = 3;
-    /// Pitch angle, rad.
-    pub const THETA: usize = 4;
-    /// Heading, rad.
-    pub const PSI: usize = 5;
-    /// Roll rate, rad/s.
-    pub const P: usize = 6;
-    /// Pitch rate, rad/s.
-    pub const Q: usize = 7;
-    /// Yaw rate, rad/s.
-    pub const R: usize = 8;
-    /// North position, m.
-    pub const NORTH: usize = 9;
-    /// East position, m.
-    pub const EAST: usize = 10;
-    /// Altitude, m.
-    pub const ALT: usize = 11;
+    pub use crate::dynamics::ix::*;
     /// Engine power, %.
     pub const POW: usize = 12;
 }

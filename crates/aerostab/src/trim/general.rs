@@ -15,7 +15,9 @@
 //! throttle, a longitudinal model's rudder) are dropped from the unknowns together with an
 //! equation: no throttle ⇒ V̇ is not solved (reported in the residual).
 
-use super::{coordinated_bank, pitch_for_climb, LimitBasis, Surface, Untrimmable};
+use super::{
+    coordinated_bank, pitch_for_climb, steady_body_rates, LimitBasis, Surface, Untrimmable,
+};
 use crate::dynamics::{self, ix, RigidState};
 use crate::flight_model::{AirData, ControlRole, FlightModel, MAX_HELD};
 use nalgebra::{DMatrix, DVector};
@@ -164,16 +166,7 @@ impl<M: FlightModel + ?Sized> Problem<'_, M> {
             ),
         };
         let theta = pitch_for_climb(s.gamma, alpha, beta, phi);
-        let (p, q, r) = if s.pull_up_rate != 0.0 {
-            (0.0, s.pull_up_rate, 0.0)
-        } else {
-            let w = s.turn_rate;
-            (
-                -w * theta.sin(),
-                w * phi.sin() * theta.cos(),
-                w * phi.cos() * theta.cos(),
-            )
-        };
+        let (p, q, r) = steady_body_rates(s.turn_rate, s.pull_up_rate, theta, phi);
         let mut x = RigidState::zeros();
         x[ix::V] = s.speed;
         x[ix::ALPHA] = alpha;

@@ -773,6 +773,27 @@ pub fn coordinated_bank(
     (gg * beta.cos() / alpha.cos() * num / den).atan()
 }
 
+/// Body rates (p, q, r) of a steady turn at rate ψ̇ = `turn_rate` (p = −ψ̇ sinθ,
+/// q = ψ̇ sinφ cosθ, r = ψ̇ cosφ cosθ, Stevens & Lewis eq. 3.6-4) or, when `pull_up_rate` is
+/// non-zero, of a wings-level pull-up (0, q, 0); rad/s.
+pub fn steady_body_rates(
+    turn_rate: f64,
+    pull_up_rate: f64,
+    theta: f64,
+    phi: f64,
+) -> (f64, f64, f64) {
+    if pull_up_rate != 0.0 {
+        (0.0, pull_up_rate, 0.0)
+    } else {
+        let w = turn_rate;
+        (
+            -w * theta.sin(),
+            w * phi.sin() * theta.cos(),
+            w * phi.cos() * theta.cos(),
+        )
+    }
+}
+
 /// Pitch angle for flight-path angle γ, Stevens & Lewis eq. (3.6-3): a = cosα cosβ,
 /// b = sinφ sinβ + cosφ sinα cosβ, tanθ = (ab + sinγ √(a² − sin²γ + b²))/(a² − sin²γ).
 pub fn pitch_for_climb(gamma: f64, alpha: f64, beta: f64, phi: f64) -> f64 {
@@ -806,16 +827,7 @@ impl LevelProblem<'_> {
             None => coordinated_bank(s.turn_rate, s.speed, self.ac.gravity, alpha, beta, s.gamma),
         };
         let theta = pitch_for_climb(s.gamma, alpha, beta, phi);
-        let (p, q, r) = if s.pull_up_rate != 0.0 {
-            (0.0, s.pull_up_rate, 0.0)
-        } else {
-            let w = s.turn_rate;
-            (
-                -w * theta.sin(),
-                w * phi.sin() * theta.cos(),
-                w * phi.cos() * theta.cos(),
-            )
-        };
+        let (p, q, r) = steady_body_rates(s.turn_rate, s.pull_up_rate, theta, phi);
         let mut x = State::zeros();
         x[ix::V] = s.speed;
         x[ix::ALPHA] = alpha;
